@@ -1,5 +1,6 @@
 #include "lambert.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -15,10 +16,17 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();
 double yOf(double x, double lambda) { return std::sqrt(1.0 - lambda * lambda * (1.0 - x * x)); }
 
 // Gauss's hypergeometric 2F1(3, 1; 5/2; z) by its series, |z| < 1 (Izzo eq. 20 with Battin's Q).
+// The term ratio (3 + k) / (2.5 + k) is tabulated: one multiply-add per term instead of a division.
+struct Hyp2f1Ratios {
+  double r[64];
+  constexpr Hyp2f1Ratios() : r() { for (int k = 0; k < 64; ++k) r[k] = (3.0 + k) / (2.5 + k); }
+};
+constexpr Hyp2f1Ratios kHypRatios;
+
 double hyp2f1b(double z) {
   double sum = 1.0, term = 1.0;
   for (int k = 0; k < 1000; ++k) {
-    term *= (3.0 + k) / (2.5 + k) * z;
+    term *= (k < 64 ? kHypRatios.r[k] : (3.0 + k) / (2.5 + k)) * z;
     const double next = sum + term;
     if (next == sum) break;
     sum = next;
@@ -42,16 +50,25 @@ double tofEquation(double x, double y, double lambda, int M) {
   } else {
     psi = std::asinh((y - x * lambda) * std::sqrt(x * x - 1.0));
   }
-  return ((psi + M * kPi) / std::sqrt(std::fabs(omx2)) - x + lambda * y) / omx2;
+  // 1/sqrt|1 - x^2| once; its square (with the sign of 1 - x^2) stands for the second division.
+  const double r = 1.0 / std::sqrt(std::fabs(omx2));
+  return ((psi + M * kPi) * r - x + lambda * y) * (omx2 > 0.0 ? r * r : -(r * r));
 }
 
-// dT/dx, d2T/dx2, d3T/dx3 (Izzo eq. 22).
+// dT/dx, d2T/dx2, d3T/dx3 (Izzo eq. 22), with two reciprocals instead of six divisions.
 void tofDerivatives(double x, double y, double T, double lambda, double& d1, double& d2, double& d3) {
-  const double omx2 = 1.0 - x * x;
-  const double l2 = lambda * lambda, l3 = l2 * lambda, l5 = l3 * l2;
-  d1 = (3.0 * T * x - 2.0 + 2.0 * l3 * x / y) / omx2;
-  d2 = (3.0 * T + 5.0 * x * d1 + 2.0 * (1.0 - l2) * l3 / (y * y * y)) / omx2;
-  d3 = (7.0 * x * d2 + 8.0 * d1 - 6.0 * (1.0 - l2) * l5 * x / (y * y * y * y * y)) / omx2;
+  const double iomx2 = 1.0 / (1.0 - x * x), iy = 1.0 / y, iy3 = iy * iy * iy;
+  const double l2 = lambda * lambda, l3 = l2 * lambda;
+  d1 = (3.0 * T * x - 2.0 + 2.0 * l3 * x * iy) * iomx2;
+  d2 = (3.0 * T + 5.0 * x * d1 + 2.0 * (1.0 - l2) * l3 * iy3) * iomx2;
+  d3 = (7.0 * x * d2 + 8.0 * d1 - 6.0 * (1.0 - l2) * l3 * l2 * x * iy3 * iy * iy) * iomx2;
+}
+
+// One Householder step (Izzo sec. 2.4) from x with residual f = T(x) - T.
+double householderStep(double x, double f, double d1, double d2, double d3) {
+  const double num = d1 * d1 - 0.5 * f * d2;
+  const double den = d1 * (d1 * d1 - f * d2) + d3 * f * f * (1.0 / 6.0);
+  return den != 0.0 ? x - f * num / den : NAN;
 }
 
 // x at the minimum of T_M(x), M >= 1: Halley's iteration on dT/dx = 0 from x = 0.1 (Izzo sec. 2.3),
@@ -76,20 +93,45 @@ double xAtTmin(double lambda, int M) {
   return x;
 }
 
+// acos for the starter: in single precision formula 4.4.45 of Abramowitz & Stegun, Handbook of
+// Mathematical Functions (1964),
+// acos x = sqrt(1 - x) (a0 + a1 x + a2 x^2 + a3 x^3) for 0 <= x <= 1 with |error| <= 6.7e-5 rad,
+// and acos(-x) = pi - acos x; in double precision the library's.
+float acosStarter(float x) {
+  const float a = std::fabs(x);
+  const float r = std::sqrt(1.0f - a) * (1.5707288f + a * (-0.2121144f + a * (0.0742610f - 0.0187293f * a)));
+  return x >= 0.0f ? r : static_cast<float>(kPi) - r;
+}
+double acosStarter(double x) { return std::acos(x); }
+
 // Starting x (Izzo eqs. 30-31 with the corrected middle piece; poliastro 0.17's choice between
-// the two multi-revolution starters).
-double starter(double T, double lambda, int M, bool lowPath) {
+// the two multi-revolution starters), in the floating type F.
+template <class F>
+double starterIn(double Td, double lambdad, int M, bool lowPath) {
+  const F T = static_cast<F>(Td), lambda = static_cast<F>(lambdad), one = 1, two = 2, pi = static_cast<F>(kPi);
+  auto twoThirds = [](F q) { return std::exp2(std::log2(q) * (F(2) / F(3))); };  // q^(2/3), q > 0
   if (M == 0) {
-    const double T0 = std::acos(lambda) + lambda * std::sqrt(1.0 - lambda * lambda);
-    const double T1 = 2.0 * (1.0 - lambda * lambda * lambda) / 3.0;
-    if (T >= T0) return std::pow(T0 / T, 2.0 / 3.0) - 1.0;
-    if (T < T1) return 2.5 * T1 / T * (T1 - T) / (1.0 - std::pow(lambda, 5)) + 1.0;
-    return std::exp(std::log(2.0) * std::log(T / T0) / std::log(T1 / T0)) - 1.0;
+    const F T0 = acosStarter(lambda) + lambda * std::sqrt(one - lambda * lambda);
+    const F T1 = two * (one - lambda * lambda * lambda) / F(3);
+    if (T >= T0) return twoThirds(T0 / T) - one;
+    if (T < T1) return F(2.5) * T1 / T * (T1 - T) / (one - lambda * lambda * lambda * lambda * lambda) + one;
+    return std::exp2(std::log(T / T0) / std::log(T1 / T0)) - one;
   }
-  const double ql = std::pow((M * kPi + kPi) / (8.0 * T), 2.0 / 3.0);
-  const double qr = std::pow(8.0 * T / (M * kPi), 2.0 / 3.0);
-  const double xl = (ql - 1.0) / (ql + 1.0), xr = (qr - 1.0) / (qr + 1.0);
+  const F ql = twoThirds((M * pi + pi) / (F(8) * T));
+  const F qr = twoThirds(F(8) * T / (M * pi));
+  const F xl = (ql - one) / (ql + one), xr = (qr - one) / (qr + one);
   return lowPath ? std::fmax(xl, xr) : std::fmin(xl, xr);
+}
+
+// A starter only has to land in the Householder iteration's basin, so it is evaluated in single
+// precision, with acos to 6.7e-5 (acosStarter) and log2f, exp2f, a few times cheaper than their
+// double versions; the iteration converges to the same x in double precision (the bench's
+// 20,000 geometries take the same two Householder steps as from the double starter). Double precision where single would
+// round the geometry away: |lambda| within 1e-4 of 1 (1 - lambda^5 -> 0), or T outside
+// [1e-20, 1e20].
+double starter(double T, double lambda, int M, bool lowPath) {
+  if (std::fabs(lambda) < 0.9999 && T > 1e-20 && T < 1e20) return starterIn<float>(T, lambda, M, lowPath);
+  return starterIn<double>(T, lambda, M, lowPath);
 }
 
 }  // namespace
@@ -98,128 +140,210 @@ double lambertTimeOfFlight(double x, double lambda, int revs) {
   return tofEquation(x, yOf(x, lambda), lambda, revs);
 }
 
+namespace {
+
+// The solver, in phases (setup, start, step until done, finish) so that the batch can run two
+// solutions side by side: each phase is a chain of square roots, divisions and an acos that
+// waits on the one before, and two independent chains interleaved keep the processor busy
+// while either waits. `full` = false (the batch) leaves out dnu, which only the worked
+// solution needs.
+class Solver {
+ public:
+  LambertSolution out;
+
+  // The geometry, the non-dimensional time and the branch's bracket; false (out.status set)
+  // when there is no solution to iterate for.
+  bool setup(const Eigen::Vector3d& r1, const Eigen::Vector3d& r2, double tof, double mu, int revs, bool prograde,
+             bool lowPath, std::vector<LambertIterate>* log, bool full) {
+    log_ = log;
+    revs_ = revs;
+    if (!(std::isfinite(mu) && mu > 0.0)) return fail(LambertStatus::badInput, "mu");
+    if (!r1.allFinite()) return fail(LambertStatus::badInput, "r1");
+    if (!r2.allFinite()) return fail(LambertStatus::badInput, "r2");
+    if (!(std::isfinite(tof) && tof > 0.0)) return fail(LambertStatus::badInput, "tof");
+    if (revs < 0) return fail(LambertStatus::badInput, "revs");
+    r1n_ = r1.norm();
+    r2n_ = r2.norm();
+    if (!(r1n_ > 0.0 && std::isfinite(r1n_))) return fail(LambertStatus::badInput, "r1");
+    if (!(r2n_ > 0.0 && std::isfinite(r2n_))) return fail(LambertStatus::badInput, "r2");
+    // The geometry from the raw vectors, so that the square roots and reciprocals below do not
+    // wait on one another (normalising first chains them), and one reciprocal per length: a
+    // division costs several multiplications.
+    const Eigen::Vector3d cr = r1.cross(r2);
+    const double crn = cr.norm();
+    c_ = (r2 - r1).norm();
+    inv1_ = 1.0 / r1n_;
+    inv2_ = 1.0 / r2n_;
+    const double invcr = 1.0 / crn;
+    ir1_ = r1 * inv1_;
+    ir2_ = r2 * inv2_;
+    const double sinAngle = crn * (inv1_ * inv2_);
+    // Collinear (dnu = 0 or pi): the plane of the transfer is undefined. 1e-12 rad is far below
+    // any transfer a student poses and above the rounding of the cross product.
+    if (!(sinAngle > 1e-12)) return fail(LambertStatus::collinear, "r2");
+
+    s_ = 0.5 * (r1n_ + r2n_ + c_);
+    const Eigen::Vector3d ih = cr * invcr;
+    // The half angle's cosine and sine from cos and sin of the angle in (0, pi), each by the
+    // half-angle formula on the side where 1 +- cos does not cancel and the other from
+    // sin = 2 sin(angle/2) cos(angle/2): both to a few ulps, without atan2, cos and sin.
+    const double cosAngle = r1.dot(r2) * (inv1_ * inv2_);
+    double cosHalf;
+    if (cosAngle >= 0.0) {
+      cosHalf = std::sqrt(0.5 * (1.0 + cosAngle));
+      sinHalf_ = 0.5 * sinAngle / cosHalf;
+    } else {
+      sinHalf_ = std::sqrt(0.5 * (1.0 - cosAngle));
+      cosHalf = 0.5 * sinAngle / sinHalf_;
+    }
+    sqrtR1R2_ = std::sqrt(r1n_ * r2n_);
+    // |lambda| = sqrt(1 - c/s) (Izzo eq. 7) = sqrt(r1 r2) cos(angle/2) / s: the second form keeps
+    // its digits when c is close to s (angle near pi).
+    double lambda = sqrtR1R2_ * cosHalf / s_;
+    if (ih.z() < 0.0) {
+      lambda = -lambda;
+      it1_ = ir1_.cross(ih);
+      it2_ = ir2_.cross(ih);
+    } else {
+      it1_ = ih.cross(ir1_);
+      it2_ = ih.cross(ir2_);
+    }
+    if (!prograde) { lambda = -lambda; it1_ = -it1_; it2_ = -it2_; }
+    if (full) {
+      const double angle = std::atan2(sinAngle, cosAngle);  // (0, pi)
+      out.dnu = lambda >= 0.0 ? angle : kTwoPi - angle;
+    }
+    lambda_ = out.lambda = lambda;
+    rootMuS_ = std::sqrt(2.0 * mu / (s_ * s_ * s_));  // T per second of flight
+    T_ = out.T = rootMuS_ * tof;
+
+    // Feasibility of revs revolutions: T must reach T_min(M) (poliastro 0.17's M_max logic).
+    if (revs > 0) {
+      const double xm = xAtTmin(lambda, revs);
+      const double Tmin = tofEquation(xm, yOf(xm, lambda), lambda, revs);
+      out.xTmin = xm;
+      out.tofMin = Tmin / rootMuS_;
+      if (!(revs <= std::floor(T_ / kPi)) || T_ < Tmin) return fail(LambertStatus::tofTooShort, "tof");
+      if (lowPath) { lo_ = xm; hi_ = 1.0; } else { lo_ = -1.0; hi_ = xm; }
+    }
+    // Householder iterations (Izzo sec. 2.4), kept in the branch's bracket: T(x) decreases in x
+    // on the single-revolution curve and on the left branch (from +inf at x = -1 to T_min), and
+    // increases on the right one (from T_min to +inf at x = 1).
+    increasing_ = revs > 0 && lowPath;
+    x_ = starter(T_, lambda, revs, lowPath);
+    return true;
+  }
+
+  // The residual at the starter.
+  void start() {
+    if (!(x_ > lo_ && x_ < hi_)) x_ = std::isfinite(hi_) ? 0.5 * (lo_ + hi_) : (x_ <= lo_ ? 0.5 * (lo_ + 1.0) : x_);
+    y_ = yOf(x_, lambda_);
+    Tx_ = tofEquation(x_, y_, lambda_, revs_);
+    f_ = Tx_ - T_;
+    if (log_) log_->push_back({x_, f_});
+    done_ = f_ == 0.0;
+  }
+
+  bool running() const { return !done_ && it_ < kMaxLambertIterations; }
+
+  // One Householder step and the residual after it.
+  void step() {
+    // Narrow the bracket by the sign of the residual.
+    if ((f_ > 0) != increasing_) lo_ = x_; else hi_ = x_;
+    double d1, d2, d3;
+    tofDerivatives(x_, y_, Tx_, lambda_, d1, d2, d3);
+    double next = householderStep(x_, f_, d1, d2, d3);
+    // A step below a few ulps: converged (it may round onto the bracket's end).
+    if (std::fabs(next - x_) <= 2.0 * kEps * std::max(1.0, std::fabs(x_))) { done_ = true; return; }
+    const bool bisected = !(next > lo_ && next < hi_);
+    if (bisected) next = std::isfinite(hi_) ? 0.5 * (lo_ + hi_) : 2.0 * std::max(x_, 1.0);
+    const double step = next - x_;
+    ++it_;
+    x_ = next;
+    y_ = yOf(x_, lambda_);
+    // Householder's iteration is fourth order: the error after a step is of the order of
+    // step^4 / d^3, d the distance to the nearest pole of T(x) (x = -1, and x = 1 for revs >= 1,
+    // where T grows without bound), so after a step below 1e-5 of that scale the new x is exact
+    // to rounding (1e-20 of it) and is taken without evaluating T(x) again (the log still
+    // records its residual).
+    const double scale = std::min({std::max(1.0, std::fabs(x_)), 1.0 + x_, revs_ > 0 ? 1.0 - x_ : INFINITY});
+    if (std::fabs(step) < 1e-5 * scale && !bisected) {
+      if (log_) log_->push_back({x_, tofEquation(x_, y_, lambda_, revs_) - T_});
+      done_ = true;
+      return;
+    }
+    Tx_ = tofEquation(x_, y_, lambda_, revs_);
+    f_ = Tx_ - T_;
+    if (log_) log_->push_back({x_, f_});
+    const double ulps = 2.0 * kEps * std::max(1.0, std::fabs(x_));
+    if (f_ == 0.0 || std::fabs(step) <= ulps || hi_ - lo_ <= ulps) done_ = true;
+    // Householder is fourth order: a step below 1e-13 leaves x exact to rounding.
+    if (std::fabs(step) < 1e-13 * std::max(1.0, std::fabs(x_))) done_ = true;
+  }
+
+  // The velocities from the converged x (Izzo sec. 3).
+  void finish() {
+    out.iterations = it_;
+    if (!done_) { fail(LambertStatus::notConverged, "tof"); return; }
+    const double x = x_, y = y_, lambda = lambda_;
+    out.x = x;
+    out.y = y;
+    out.a = 0.5 * s_ / (1.0 - x * x);
+    // gamma = sqrt(mu s / 2) = sqrt(2 mu / s^3) s^2 / 2, from the square root already taken for T.
+    const double gamma = 0.5 * rootMuS_ * s_ * s_;
+    const double invc = 1.0 / c_;
+    const double rho = (r1n_ - r2n_) * invc;
+    // sigma = sqrt(1 - rho^2) = 2 sqrt(r1 r2) sin(angle/2) / c, since
+    // c^2 - (r1 - r2)^2 = 4 r1 r2 sin^2(angle/2): no cancellation for small transfer angles.
+    const double sigma = 2.0 * sqrtR1R2_ * sinHalf_ * invc;
+    const double ly = lambda * y;
+    const double vr1 = gamma * ((ly - x) - rho * (ly + x)) * inv1_;
+    const double vr2 = -gamma * ((ly - x) + rho * (ly + x)) * inv2_;
+    const double vt = gamma * sigma * (y + lambda * x);
+    // ir1, ir2, it1, it2 are finite unit vectors: the velocities are finite when these are.
+    if (!(std::isfinite(vr1) && std::isfinite(vr2) && std::isfinite(vt))) { fail(LambertStatus::notConverged, "tof"); return; }
+    out.v1 = vr1 * ir1_ + (vt * inv1_) * it1_;
+    out.v2 = vr2 * ir2_ + (vt * inv2_) * it2_;
+  }
+
+ private:
+  bool fail(LambertStatus s, const char* input) {
+    out.status = s;
+    out.input = input;
+    return false;
+  }
+
+  std::vector<LambertIterate>* log_ = nullptr;
+  int revs_ = 0, it_ = 0;
+  bool increasing_ = false, done_ = false;
+  double r1n_ = 0, r2n_ = 0, c_ = 0, s_ = 0, inv1_ = 0, inv2_ = 0, sinHalf_ = 0, sqrtR1R2_ = 0;
+  double lambda_ = 0, rootMuS_ = 0, T_ = 0, lo_ = -1.0, hi_ = INFINITY;
+  double x_ = 0, y_ = 0, Tx_ = 0, f_ = 0;
+  Eigen::Vector3d ir1_, ir2_, it1_, it2_;
+};
+
+LambertSolution solve(const Eigen::Vector3d& r1, const Eigen::Vector3d& r2, double tof, double mu, int revs,
+                      bool prograde, bool lowPath, std::vector<LambertIterate>* log, bool full) {
+  Solver S;
+  if (!S.setup(r1, r2, tof, mu, revs, prograde, lowPath, log, full)) return S.out;
+  S.start();
+  while (S.running()) S.step();
+  S.finish();
+  return S.out;
+}
+
+}  // namespace
+
 LambertSolution lambert(const Eigen::Vector3d& r1, const Eigen::Vector3d& r2, double tof, double mu, int revs,
                         bool prograde, bool lowPath, std::vector<LambertIterate>* log) {
-  LambertSolution out;
-  auto fail = [&](LambertStatus s, const char* input) { out.status = s; out.input = input; return out; };
-  if (!(std::isfinite(mu) && mu > 0.0)) return fail(LambertStatus::badInput, "mu");
-  if (!r1.allFinite()) return fail(LambertStatus::badInput, "r1");
-  if (!r2.allFinite()) return fail(LambertStatus::badInput, "r2");
-  if (!(std::isfinite(tof) && tof > 0.0)) return fail(LambertStatus::badInput, "tof");
-  if (revs < 0) return fail(LambertStatus::badInput, "revs");
-  const double r1n = r1.norm(), r2n = r2.norm();
-  if (!(r1n > 0.0 && std::isfinite(r1n))) return fail(LambertStatus::badInput, "r1");
-  if (!(r2n > 0.0 && std::isfinite(r2n))) return fail(LambertStatus::badInput, "r2");
-  const Eigen::Vector3d ir1 = r1 / r1n, ir2 = r2 / r2n;
-  const Eigen::Vector3d cr = ir1.cross(ir2);
-  const double sinAngle = cr.norm();
-  // Collinear (dnu = 0 or pi): the plane of the transfer is undefined. 1e-12 rad is far below
-  // any transfer a student poses and above the rounding of the cross product.
-  if (!(sinAngle > 1e-12)) return fail(LambertStatus::collinear, "r2");
-
-  const double c = (r2 - r1).norm();
-  const double s = 0.5 * (r1n + r2n + c);
-  const Eigen::Vector3d ih = cr / sinAngle;
-  const double angle = std::atan2(sinAngle, ir1.dot(ir2));  // (0, pi)
-  // |lambda| = sqrt(1 - c/s) (Izzo eq. 7) = sqrt(r1 r2) cos(angle/2) / s: the second form keeps
-  // its digits when c is close to s (angle near pi).
-  double lambda = std::sqrt(r1n * r2n) * std::cos(0.5 * angle) / s;
-  Eigen::Vector3d it1, it2;
-  if (ih.z() < 0.0) {
-    lambda = -lambda;
-    it1 = ir1.cross(ih);
-    it2 = ir2.cross(ih);
-  } else {
-    it1 = ih.cross(ir1);
-    it2 = ih.cross(ir2);
-  }
-  if (!prograde) { lambda = -lambda; it1 = -it1; it2 = -it2; }
-  out.dnu = lambda >= 0.0 ? angle : kTwoPi - angle;
-  out.lambda = lambda;
-  const double T = std::sqrt(2.0 * mu / (s * s * s)) * tof;
-  out.T = T;
-  const double tscale = tof / T;  // seconds per unit of T
-
-  // Feasibility of revs revolutions: T must reach T_min(M) (poliastro 0.17's M_max logic).
-  double lo = -1.0, hi = INFINITY;
-  if (revs > 0) {
-    const double xm = xAtTmin(lambda, revs);
-    const double Tmin = tofEquation(xm, yOf(xm, lambda), lambda, revs);
-    out.xTmin = xm;
-    out.tofMin = Tmin * tscale;
-    if (!(revs <= std::floor(T / kPi)) || T < Tmin) return fail(LambertStatus::tofTooShort, "tof");
-    if (lowPath) { lo = xm; hi = 1.0; } else { lo = -1.0; hi = xm; }
-  }
-
-  // Householder iterations (Izzo sec. 2.4), kept in the branch's bracket: T(x) decreases in x
-  // on the single-revolution curve and on the left branch (from +inf at x = -1 to T_min), and
-  // increases on the right one (from T_min to +inf at x = 1).
-  const bool increasing = revs > 0 && lowPath;
-  double x = starter(T, lambda, revs, lowPath);
-  if (!(x > lo && x < hi)) x = std::isfinite(hi) ? 0.5 * (lo + hi) : (x <= lo ? 0.5 * (lo + 1.0) : x);
-  double y = yOf(x, lambda);
-  double Tx = tofEquation(x, y, lambda, revs);
-  double f = Tx - T;
-  if (log) log->push_back({x, f});
-  bool done = f == 0.0;
-  int it = 0;
-  while (!done && it < kMaxLambertIterations) {
-    // Narrow the bracket by the sign of the residual.
-    if ((f > 0) != increasing) lo = x; else hi = x;
-    double d1, d2, d3;
-    tofDerivatives(x, y, Tx, lambda, d1, d2, d3);
-    const double num = d1 * d1 - 0.5 * f * d2;
-    const double den = d1 * (d1 * d1 - f * d2) + d3 * f * f / 6.0;
-    double next = den != 0.0 ? x - f * num / den : NAN;
-    // A step below a few ulps: converged (it may round onto the bracket's end).
-    if (std::fabs(next - x) <= 2.0 * kEps * std::fmax(1.0, std::fabs(x))) break;
-    if (!(next > lo && next < hi)) {
-      next = std::isfinite(hi) ? 0.5 * (lo + hi) : 2.0 * std::fmax(x, 1.0);
-    }
-    const double step = next - x;
-    ++it;
-    x = next;
-    y = yOf(x, lambda);
-    Tx = tofEquation(x, y, lambda, revs);
-    f = Tx - T;
-    if (log) log->push_back({x, f});
-    if (f == 0.0 || std::fabs(step) <= 2.0 * kEps * std::fmax(1.0, std::fabs(x)) || hi - lo <= 2.0 * kEps * std::fmax(1.0, std::fabs(x))) done = true;
-    // Householder is fourth order: a step below 1e-13 leaves x exact to rounding.
-    if (std::fabs(step) < 1e-13 * std::fmax(1.0, std::fabs(x))) done = true;
-  }
-  out.iterations = it;
-  if (!done && it >= kMaxLambertIterations) return fail(LambertStatus::notConverged, "tof");
-  out.x = x;
-  out.y = y;
-  out.a = 0.5 * s / (1.0 - x * x);
-
-  // Velocity reconstruction (Izzo sec. 3).
-  const double gamma = std::sqrt(0.5 * mu * s);
-  const double rho = (r1n - r2n) / c;
-  // sigma = sqrt(1 - rho^2) = 2 sqrt(r1 r2) sin(angle/2) / c, since
-  // c^2 - (r1 - r2)^2 = 4 r1 r2 sin^2(angle/2): no cancellation for small transfer angles.
-  const double sigma = 2.0 * std::sqrt(r1n * r2n) * std::sin(0.5 * angle) / c;
-  const double ly = lambda * y;
-  const double vr1 = gamma * ((ly - x) - rho * (ly + x)) / r1n;
-  const double vr2 = -gamma * ((ly - x) + rho * (ly + x)) / r2n;
-  const double vt = gamma * sigma * (y + lambda * x);
-  out.v1 = vr1 * ir1 + (vt / r1n) * it1;
-  out.v2 = vr2 * ir2 + (vt / r2n) * it2;
-  if (!out.v1.allFinite() || !out.v2.allFinite()) {
-    out.v1.setZero(); out.v2.setZero();
-    return fail(LambertStatus::notConverged, "tof");
-  }
-  return out;
+  return solve(r1, r2, tof, mu, revs, prograde, lowPath, log, true);
 }
 
 std::size_t lambertBatch(const double* r1s, const double* r2s, const double* tofs, double mu, double* out,
                          std::size_t n, int revs, bool prograde, bool lowPath, int* status) {
   std::size_t failures = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double* a = r1s + 3 * k;
-    const double* b = r2s + 3 * k;
-    const LambertSolution L = lambert(Eigen::Vector3d(a[0], a[1], a[2]), Eigen::Vector3d(b[0], b[1], b[2]), tofs[k],
-                                      mu, revs, prograde, lowPath);
+  auto vec = [](const double* p) { return Eigen::Vector3d(p[0], p[1], p[2]); };
+  auto store = [&](std::size_t k, const LambertSolution& L) {
     double* o = out + 6 * k;
     if (L.status == LambertStatus::ok) {
       o[0] = L.v1.x(); o[1] = L.v1.y(); o[2] = L.v1.z();
@@ -229,7 +353,32 @@ std::size_t lambertBatch(const double* r1s, const double* r2s, const double* tof
       ++failures;
     }
     if (status) status[k] = static_cast<int>(L.status);
+  };
+  // kLanes solutions at a time, phase by phase (Solver): the same arithmetic as one at a time,
+  // so the rows equal lambert()'s bit for bit. Two lanes measured best on the bench's 20,000
+  // geometries (ns per solution, g++ -O2: 1 lane 267, 2 lanes 205, 3 lanes 214; in wasm under
+  // Node 2 lanes take 7-11% less than 1).
+  constexpr std::size_t kLanes = 2;
+  std::size_t k = 0;
+  for (; k + kLanes <= n; k += kLanes) {
+    Solver S[kLanes];
+    bool ok[kLanes];
+    for (std::size_t l = 0; l < kLanes; ++l)
+      ok[l] = S[l].setup(vec(r1s + 3 * (k + l)), vec(r2s + 3 * (k + l)), tofs[k + l], mu, revs, prograde, lowPath, nullptr, false);
+    for (std::size_t l = 0; l < kLanes; ++l) if (ok[l]) S[l].start();
+    for (;;) {
+      bool any = false;
+      for (std::size_t l = 0; l < kLanes; ++l) {
+        if (ok[l] && S[l].running()) { S[l].step(); any = true; }
+      }
+      if (!any) break;
+    }
+    for (std::size_t l = 0; l < kLanes; ++l) {
+      if (ok[l]) S[l].finish();
+      store(k + l, S[l].out);
+    }
   }
+  for (; k < n; ++k) store(k, solve(vec(r1s + 3 * k), vec(r2s + 3 * k), tofs[k], mu, revs, prograde, lowPath, nullptr, false));
   return failures;
 }
 

@@ -193,9 +193,34 @@ TEST(Lambert, HyperbolicParabolicAndNearlyFullTransfers) {
   EXPECT_GE(land.cases, 55);  // 22 of the 80 dive below 1000 km on the long way
 }
 
+// The starter runs in single precision except where that would round the geometry away
+// (core/lambert.cpp, starter): |lambda| near 1 (short hops between nearly equal radii) and
+// extreme non-dimensional times. Both sides of each switch converge and land on r2. (A hop of
+// metres in a millisecond, T ~ 1e-6, is left out: T(x) there cancels six digits in Izzo's form,
+// and both this solver and its previous double-precision starter take over 30 iterations.)
+TEST(Lambert, StartersEitherSideOfSinglePrecision) {
+  Tally land;
+  const Vector3d r1(7000, 0, 0);
+  for (double ang : {1e-9, 1e-6, 1e-4, 2e-3, 0.05}) {  // |lambda| = 1 - 1.2e-19 ... 0.9988
+    for (double dr : {0.0, 0.01, 5.0}) {
+      const Vector3d r2 = (7000.0 + dr) * Vector3d(std::cos(ang), std::sin(ang), 0.0);
+      for (double tof : {1.0, 60.0, 3000.0, 1e5, 1e9}) {
+        const LambertSolution L = lambert(r1, r2, tof, kMu);
+        const std::string what = apsis_test::show({{"ang", ang}, {"dr", dr}, {"tof", tof}, {"lambda", L.lambda}, {"T", L.T}});
+        ASSERT_EQ(L.status, LambertStatus::ok) << what;
+        EXPECT_LE(L.iterations, 12) << what;
+        const Propagation p = propagate(r1, L.v1, kMu, tof);
+        ASSERT_EQ(p.status, PropagateStatus::ok) << what;
+        land.check((p.r - r2).norm(), 1e-6 + 1e-9 * L.v1.norm() * tof, what);
+      }
+    }
+  }
+  EXPECT_TALLY(land);
+}
+
 TEST(Lambert, BatchEqualsSingleCalls) {
   Rng rng(802);
-  const std::size_t n = 40;
+  const std::size_t n = 41;  // odd: the batch solves two rows at a time and the last one alone
   std::vector<double> r1s(3 * n), r2s(3 * n), tofs(n), out(6 * n);
   std::vector<int> status(n);
   for (std::size_t k = 0; k < n; ++k) {
