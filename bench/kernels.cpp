@@ -181,11 +181,13 @@ void BM_lambert(benchmark::State& st) {
   st.SetItemsProcessed(static_cast<int64_t>(st.iterations() * d.nTraj));
 }
 
-// One item = one point. Includes the result vector's allocation, as the wasm call does.
+// One item = one point, into a vector kept from call to call, as a redraw samples and as the wasm
+// call does (wasm/bindings.cpp samples into its kept buffer, the bench into a kept JS array).
 void BM_sampleOrbit(benchmark::State& st) {
   const double* orbit = st.range(0) == 0 ? kEllipse : kHyperbola;
+  std::vector<double> xy;
   for (auto _ : st) {
-    std::vector<double> xy = apsis::sampleOrbit(orbit[0], orbit[1], kSamplePoints, 0.0);
+    apsis::sampleOrbit(orbit[0], orbit[1], kSamplePoints, 0.0, xy);
     benchmark::DoNotOptimize(xy.data());
     benchmark::ClobberMemory();
   }

@@ -45,16 +45,21 @@ function time(fn, minMs, { warmMs = minMs / 2, minCalls = 3 } = {}) {
   const c = process.cpuUsage(c0);
   return { wall: (now - start) / calls, cpu: (c.user + c.system) / 1e3 / calls };
 }
+// Each batched kernel writes into a reused array (the `out` argument), as the native benchmark
+// writes into a vector allocated once (bench/kernels.cpp) and as a redraw does: a fresh JS array
+// per call is an allocation native does not make (it cost 4x the sampling itself,
+// wasm/facade.mjs).
+const outs = {
+  keplerE: new Float64Array(d.n), keplerF: new Float64Array(d.n), rv2coe: new Float64Array(6 * d.n),
+  coe2rv: new Float64Array(6 * d.n), propagate: new Float64Array(6 * d.nTraj), lambert: new Float64Array(6 * d.nTraj),
+};
 const kernels = {
-  keplerE: [() => { sink += calc.kernels.keplerE(d.M, d.eE)[0]; }, d.n],
-  keplerF: [() => { sink += calc.kernels.keplerF(d.Mh, d.eF)[0]; }, d.n],
-  rv2coe: [() => { sink += calc.kernels.rv2coe(d.states, d.mu)[0]; }, d.n],
-  coe2rv: [() => { sink += calc.kernels.coe2rv(d.elements, d.mu)[0]; }, d.n],
-  // Into a reused array (the `out` argument), as a redraw does: the C++ side still allocates its
-  // vector each call, as the native benchmark does; a fresh JS array per call would add a second
-  // allocation that native does not make (it cost 4x the sampling itself, wasm/facade.mjs).
-  propagate: [() => { sink += calc.kernels.propagate(pStates, d.dts, d.mu)[0]; }, d.nTraj],
-  lambert: [() => { sink += calc.kernels.lambert(d.r1s, d.r2s, d.tofs, d.mu)[0]; }, d.nTraj],
+  keplerE: [() => { sink += calc.kernels.keplerE(d.M, d.eE, outs.keplerE)[0]; }, d.n],
+  keplerF: [() => { sink += calc.kernels.keplerF(d.Mh, d.eF, outs.keplerF)[0]; }, d.n],
+  rv2coe: [() => { sink += calc.kernels.rv2coe(d.states, d.mu, outs.rv2coe)[0]; }, d.n],
+  coe2rv: [() => { sink += calc.kernels.coe2rv(d.elements, d.mu, outs.coe2rv)[0]; }, d.n],
+  propagate: [() => { sink += calc.kernels.propagate(pStates, d.dts, d.mu, outs.propagate)[0]; }, d.nTraj],
+  lambert: [() => { sink += calc.kernels.lambert(d.r1s, d.r2s, d.tofs, d.mu, { out: outs.lambert })[0]; }, d.nTraj],
   sampleOrbit_ellipse: [() => { sink += calc.sampleOrbit(pE, eE, N, 0, outE)[1]; }, N],
   sampleOrbit_hyperbola: [() => { sink += calc.sampleOrbit(pH, eH, N, 0, outH)[1]; }, N],
 };

@@ -12,7 +12,13 @@ namespace apsis {
 
 std::vector<double> sampleOrbit(double p, double e, int n, double rMax) {
   std::vector<double> xy;
-  if (!(p > 0) || !(e >= 0) || !std::isfinite(p) || !std::isfinite(e) || n < 2 || n > 1000000) return xy;
+  sampleOrbit(p, e, n, rMax, xy);
+  return xy;
+}
+
+void sampleOrbit(double p, double e, int n, double rMax, std::vector<double>& xy) {
+  xy.clear();
+  if (!(p > 0) || !(e >= 0) || !std::isfinite(p) || !std::isfinite(e) || n < 2 || n > 1000000) return;
   if (!(rMax > 0) || !std::isfinite(rMax)) rMax = 20.0 * p;
   xy.resize(2 * static_cast<std::size_t>(n));
   const double last = n - 1;
@@ -51,7 +57,6 @@ std::vector<double> sampleOrbit(double p, double e, int n, double rMax) {
       xy[2 * k + 1] = b * std::sinh(F);
     }
   }
-  return xy;
 }
 
 std::vector<double> inclinationCurve(double latDeg, int n) {

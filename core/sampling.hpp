@@ -12,6 +12,8 @@ namespace apsis {
 // hyperbolas in F and parabolas in D, cut where r exceeds rMax (rMax <= 0: 20 p).
 // Returns an empty vector for p <= 0, e < 0, n < 2 or non-finite input.
 std::vector<double> sampleOrbit(double p, double e, int n, double rMax);
+// The same into xy, whose storage is kept (a redraw samples into the previous result's vector).
+void sampleOrbit(double p, double e, int n, double rMax, std::vector<double>& xy);
 
 // Inclination (deg) at n azimuths from 0 to 360 deg inclusive, for geocentric latitude lat (deg).
 // Empty for |lat| > 90 or n < 2.

@@ -160,7 +160,9 @@ export interface Apsis {
   /**
    * Core kernels without the catalogue's checks (the caller keeps to their preconditions).
    * The single-case ones return small objects (embind value_objects); the batched ones run one
-   * call over whole arrays (benchmarks and property tests).
+   * call over whole arrays (benchmarks and property tests). A batched kernel given `out`, a
+   * Float64Array of the result's length (e.g. its previous result), writes into it and returns
+   * it; without one (or of another length) it returns a new array.
    */
   kernels: {
     /** Inertial azimuths (deg) that reach incDeg from latDeg; needs |lat| <= inc <= 180 - |lat|. */
@@ -170,20 +172,20 @@ export interface Apsis {
     /** Classical elements (km, rad) of one state (km, km/s); needs |r x v| > 0. */
     elements(r: ArrayLike<number>, v: ArrayLike<number>, mu: number): { p: number; e: number; i: number; raan: number; argp: number; nu: number };
     /** Eccentric anomaly (rad) for mean anomalies M (rad) and eccentricities e (< 1). */
-    keplerE(M: Float64Array, e: Float64Array): Float64Array;
+    keplerE(M: Float64Array, e: Float64Array, out?: Float64Array): Float64Array;
     /** Hyperbolic anomaly F for hyperbolic mean anomalies Mh and eccentricities e (> 1). */
-    keplerF(Mh: Float64Array, e: Float64Array): Float64Array;
+    keplerF(Mh: Float64Array, e: Float64Array, out?: Float64Array): Float64Array;
     /** States [rx, ry, rz, vx, vy, vz]×n (km, km/s) → elements [p, e, i, raan, argp, nu]×n (km, rad). */
-    rv2coe(states: Float64Array, mu: number): Float64Array;
+    rv2coe(states: Float64Array, mu: number, out?: Float64Array): Float64Array;
     /** Elements [p, e, i, raan, argp, nu]×n → states [rx … vz]×n. */
-    coe2rv(elements: Float64Array, mu: number): Float64Array;
+    coe2rv(elements: Float64Array, mu: number, out?: Float64Array): Float64Array;
     /** States [rx … vz]×n (km, km/s) flown for dts[k] s each (universal variable) → states [rx … vz]×n;
      *  mu defaults to the Earth's 398600.4418 km³/s². A row that fails (r = 0, non-finite, overflow) is zeros. */
-    propagate(states: Float64Array, dts: Float64Array, mu?: number): Float64Array;
+    propagate(states: Float64Array, dts: Float64Array, mu?: number, out?: Float64Array): Float64Array;
     /** Lambert (Izzo) for positions r1s, r2s [x, y, z]×n (km) and times tofs (s) → [v1x … v2z]×n (km/s);
      *  revs, prograde and lowPath as orbit.lambert's inputs. A row without a solution is zeros. */
     lambert(r1s: Float64Array, r2s: Float64Array, tofs: Float64Array, mu?: number,
-            options?: { revs?: number; prograde?: boolean; lowPath?: boolean }): Float64Array;
+            options?: { revs?: number; prograde?: boolean; lowPath?: boolean; out?: Float64Array }): Float64Array;
     /** n points [x, y, z]×n (au, heliocentric ecliptic J2000) of the orbit of the named body
      *  (calc.orbits()/orbit.ephemeris names: "earth", "jupiter", "halley" …) with its elements
      *  at jd (TDB), at equal steps of eccentric anomaly. Empty for an unknown name. */

@@ -30,7 +30,7 @@ std::vector<double>& buffer() {
   return b;
 }
 
-// The solution as wire JSON; its numbers wait in buffer() for solveNumbers().
+// The solution as wire JSON; its numbers wait in buffer() for solveNumbers() (bufferView).
 // The inputs' numbers arrive in one Float64Array, referenced from the text as "@index".
 std::string solveJson(const std::string& id, const std::string& inputsJson, const val& numbers) {
   const std::vector<double> given = emscripten::convertJSArrayToNumberVector<double>(numbers);
@@ -59,60 +59,79 @@ std::string wire() {
   return F(&buffer());
 }
 
-val solveNumbers() { return val(emscripten::typed_memory_view(buffer().size(), buffer().data())); }
+// A view of buffer() (the last solve's numbers, or a kernel's result).
+val bufferView() { return val(emscripten::typed_memory_view(buffer().size(), buffer().data())); }
 
 val view(std::vector<double> data) {
   buffer() = std::move(data);
-  return val(emscripten::typed_memory_view(buffer().size(), buffer().data()));
+  return bufferView();
 }
 
-val sampleOrbit(double p, double e, int n, double rMax) { return view(apsis::sampleOrbit(p, e, n, rMax)); }
+// The batched kernels' inputs and output in storage kept from call to call: a vector sized
+// afresh each call zero-fills megabytes that are overwritten at once (and emmalloc frees and
+// re-takes them), which under Node cost more than some of the kernels themselves. resize()
+// writes nothing when the size is the one of the last call.
+const std::vector<double>& input(int slot, const val& a) {
+  static std::vector<double> in[3];
+  std::vector<double>& v = in[slot];
+  const std::size_t l = a["length"].as<std::size_t>();
+  v.resize(l);
+  val(emscripten::typed_memory_view(l, v.data())).call<void>("set", a);
+  return v;
+}
+double* output(std::size_t n) {
+  buffer().resize(n);
+  return buffer().data();
+}
+val sampleOrbit(double p, double e, int n, double rMax) {
+  apsis::sampleOrbit(p, e, n, rMax, buffer());
+  return bufferView();
+}
 val inclinationCurve(double lat, int n) { return view(apsis::inclinationCurve(lat, n)); }
 
 std::vector<double> fromJs(const val& a) { return emscripten::convertJSArrayToNumberVector<double>(a); }
 
+
 val keplerE(const val& M, const val& e) {
-  const std::vector<double> m = fromJs(M), ecc = fromJs(e);
-  std::vector<double> out(m.size() < ecc.size() ? m.size() : ecc.size());
-  apsis::keplerEBatch(m.data(), ecc.data(), out.data(), out.size());
-  return view(std::move(out));
+  const std::vector<double>& m = input(0, M);
+  const std::vector<double>& ecc = input(1, e);
+  const std::size_t n = m.size() < ecc.size() ? m.size() : ecc.size();
+  apsis::keplerEBatch(m.data(), ecc.data(), output(n), n);
+  return bufferView();
 }
 val keplerF(const val& Mh, const val& e) {
-  const std::vector<double> m = fromJs(Mh), ecc = fromJs(e);
-  std::vector<double> out(m.size() < ecc.size() ? m.size() : ecc.size());
-  apsis::keplerFBatch(m.data(), ecc.data(), out.data(), out.size());
-  return view(std::move(out));
+  const std::vector<double>& m = input(0, Mh);
+  const std::vector<double>& ecc = input(1, e);
+  const std::size_t n = m.size() < ecc.size() ? m.size() : ecc.size();
+  apsis::keplerFBatch(m.data(), ecc.data(), output(n), n);
+  return bufferView();
 }
 val rv2coe(const val& states, double mu) {
-  const std::vector<double> s = fromJs(states);
-  std::vector<double> out(s.size() / 6 * 6);
-  apsis::rv2coeBatch(s.data(), mu, out.data(), s.size() / 6);
-  return view(std::move(out));
+  const std::vector<double>& s = input(0, states);
+  apsis::rv2coeBatch(s.data(), mu, output(s.size() / 6 * 6), s.size() / 6);
+  return bufferView();
 }
 val coe2rv(const val& elements, double mu) {
-  const std::vector<double> el = fromJs(elements);
-  std::vector<double> out(el.size() / 6 * 6);
-  apsis::coe2rvBatch(el.data(), mu, out.data(), el.size() / 6);
-  return view(std::move(out));
+  const std::vector<double>& el = input(0, elements);
+  apsis::coe2rvBatch(el.data(), mu, output(el.size() / 6 * 6), el.size() / 6);
+  return bufferView();
 }
-// Batched propagation and Lambert: n rows in, n rows out; a failed row is zeros (core headers).
 val propagateStates(const val& states, const val& dts, double mu) {
-  const std::vector<double> s = fromJs(states), t = fromJs(dts);
+  const std::vector<double>& s = input(0, states);
+  const std::vector<double>& t = input(1, dts);
   const std::size_t n = s.size() / 6 < t.size() ? s.size() / 6 : t.size();
-  std::vector<double> out(6 * n);
-  apsis::propagateBatch(s.data(), t.data(), mu, out.data(), n);
-  return view(std::move(out));
+  apsis::propagateBatch(s.data(), t.data(), mu, output(6 * n), n);
+  return bufferView();
 }
 val lambertBatch(const val& r1s, const val& r2s, const val& tofs, double mu, int revs, bool prograde, bool lowPath) {
-  const std::vector<double> a = fromJs(r1s), b = fromJs(r2s), t = fromJs(tofs);
+  const std::vector<double>& a = input(0, r1s);
+  const std::vector<double>& b = input(1, r2s);
+  const std::vector<double>& t = input(2, tofs);
   std::size_t n = a.size() / 3 < b.size() / 3 ? a.size() / 3 : b.size() / 3;
   if (t.size() < n) n = t.size();
-  std::vector<double> out(6 * n);
-  apsis::lambertBatch(a.data(), b.data(), t.data(), mu, out.data(), n, revs < 0 ? 0 : revs, prograde, lowPath);
-  return view(std::move(out));
+  apsis::lambertBatch(a.data(), b.data(), t.data(), mu, output(6 * n), n, revs < 0 ? 0 : revs, prograde, lowPath);
+  return bufferView();
 }
-// Ground track (core/groundtrack.hpp): 4 numbers (t s, lat rad, lon rad, r km) per point, then
-// the same for the ticks every tickS seconds; "input" names the bad input ("" when ok).
 val groundTrack(const val& state, double thetaG0, double omega, double mu, double duration, int n, double tickS) {
   const std::vector<double> s = fromJs(state);
   std::vector<double> out;
@@ -211,7 +230,7 @@ EMSCRIPTEN_BINDINGS(apsis) {
   emscripten::function("elementsFromState", &elementsFromState);
   emscripten::function("solveJson", &solveJson);
   emscripten::function("solveWire", &solveWire);
-  emscripten::function("solveNumbers", &solveNumbers);
+  emscripten::function("solveNumbers", &bufferView);
   emscripten::function("problemsJson", &wire<apsis::problemsToJson>);
   emscripten::function("sitesJson", &wire<apsis::sitesToJson>);
   emscripten::function("orbitsJson", &wire<apsis::orbitsToJson>);

@@ -65,6 +65,17 @@ export async function createApsisFrom(factory, moduleOptions = {}) {
   };
   const decoder = new TextDecoder();
   const copy = (view) => new Float64Array(view);  // the view aliases wasm memory: copy at once
+  // With `out` (a Float64Array of the result's length, e.g. the previous result), the result is
+  // copied into it and no new array is allocated: a fresh 160 KB Float64Array cost 4x the
+  // 10,000-point sampling itself (V8 zero-fills and accounts its backing store, and the GC
+  // follows), measured under Node with process.cpuUsage.
+  const into = (view, out) => {
+    if (out instanceof Float64Array && out.length === view.length) {
+      out.set(view);
+      return out;
+    }
+    return copy(view);
+  };
   const f64 = (a) => (a instanceof Float64Array ? a : Float64Array.from(a));
 
   return {
@@ -83,17 +94,9 @@ export async function createApsisFrom(factory, moduleOptions = {}) {
       // solveWire leaves the text's UTF-8 bytes in wasm memory: one TextDecoder call reads them.
       return fromWire(JSON.parse(decoder.decode(m.solveWire(problem, text, Float64Array.from(numbers)))), m.solveNumbers());
     },
-    // With `out` (a Float64Array of the result's length, e.g. the previous result), the points
-    // are copied into it and no new array is allocated: a fresh 160 KB Float64Array cost 4x the
-    // 10,000-point sampling itself (V8 zero-fills and accounts its backing store, and the GC
-    // follows), measured under Node with process.cpuUsage.
+    // With `out` the points are written into it (into, above).
     sampleOrbit(pKm, e, n, rMaxKm = 0, out = undefined) {
-      const view = m.sampleOrbit(+pKm, +e, n | 0, +rMaxKm);
-      if (out instanceof Float64Array && out.length === view.length) {
-        out.set(view);
-        return out;
-      }
-      return copy(view);
+      return into(m.sampleOrbit(+pKm, +e, n | 0, +rMaxKm), out);
     },
     inclinationCurve(latDeg, n) {
       return copy(m.inclinationCurve(+latDeg, n | 0));
@@ -114,13 +117,14 @@ export async function createApsisFrom(factory, moduleOptions = {}) {
       azimuths: (latDeg, incDeg) => m.launchAzimuths(+latDeg, +incDeg),
       velocityTriangle: (vOrbitKms, vSiteKms, azDeg) => m.velocityTriangle(+vOrbitKms, +vSiteKms, +azDeg),
       elements: (r, v, mu) => m.elementsFromState(+r[0], +r[1], +r[2], +v[0], +v[1], +v[2], +mu),
-      keplerE: (M, e) => copy(m.keplerE(f64(M), f64(e))),
-      keplerF: (Mh, e) => copy(m.keplerF(f64(Mh), f64(e))),
-      rv2coe: (states, mu) => copy(m.rv2coe(f64(states), +mu)),
-      coe2rv: (elements, mu) => copy(m.coe2rv(f64(elements), +mu)),
-      propagate: (states, dts, mu = 398600.4418) => copy(m.propagateStates(f64(states), f64(dts), +mu)),
-      lambert: (r1s, r2s, tofs, mu = 398600.4418, { revs = 0, prograde = true, lowPath = true } = {}) =>
-        copy(m.lambertBatch(f64(r1s), f64(r2s), f64(tofs), +mu, revs | 0, !!prograde, !!lowPath)),
+      // The batched kernels take an optional `out` array to write into (into, above).
+      keplerE: (M, e, out) => into(m.keplerE(f64(M), f64(e)), out),
+      keplerF: (Mh, e, out) => into(m.keplerF(f64(Mh), f64(e)), out),
+      rv2coe: (states, mu, out) => into(m.rv2coe(f64(states), +mu), out),
+      coe2rv: (elements, mu, out) => into(m.coe2rv(f64(elements), +mu), out),
+      propagate: (states, dts, mu = 398600.4418, out = undefined) => into(m.propagateStates(f64(states), f64(dts), +mu), out),
+      lambert: (r1s, r2s, tofs, mu = 398600.4418, { revs = 0, prograde = true, lowPath = true, out } = {}) =>
+        into(m.lambertBatch(f64(r1s), f64(r2s), f64(tofs), +mu, revs | 0, !!prograde, !!lowPath), out),
       solarOrbit: (id, jd, n) => copy(m.solarOrbit(String(id), +jd, n | 0)),
       solarElements: (id, jd) => copy(m.solarElements(String(id), +jd)),
       solarPositions: (ids, jd) => copy(m.solarPositions([].concat(ids).join(','), +jd)),

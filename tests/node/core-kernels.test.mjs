@@ -60,3 +60,50 @@ test('lambert (batched): Curtis Example 5.2, and the same case retrograde; a col
   assert.equal(retro[0], s.outputs.v1x_kms);
   assert.equal(retro[5], s.outputs.v2z_kms);
 });
+
+// wasm/bindings.cpp keeps the batched kernels' input and output storage from call to call, and
+// the facade writes into a caller's `out` array: neither may leak one call's numbers into another.
+test('batched kernels: `out` is written and returned; sizes that shrink and grow give fresh results', () => {
+  const M = new Float64Array([0.1, 1, 2, 3, 4, 5, 6]), e = new Float64Array([0, 0.1, 0.3, 0.5, 0.7, 0.9, 0.99]);
+  const r1 = new Float64Array([5000, 10000, 2100, 7000, 0, 0, 7000, 100, 0]);
+  const r2 = new Float64Array([-14600, 2500, 7000, 0, 9000, 500, -3000, 9000, 500]);
+  const tof = new Float64Array([3600, 3000, 5000]);
+  const cases = {
+    keplerE: (out) => calc.kernels.keplerE(M, e, out),
+    keplerF: (out) => calc.kernels.keplerF(M, e.map((x) => 1.1 + 3 * x), out),
+    coe2rv: (out) => calc.kernels.coe2rv(new Float64Array([7000, 0.1, 0.5, 1, 2, 3, 9000, 0.3, 1, 2, 3, 4]), 398600, out),
+    rv2coe: (out) => calc.kernels.rv2coe(new Float64Array([7000, 0, 0, 0, 7.5, 1, 0, 8000, 100, -7, 0, 2]), 398600, out),
+    propagate: (out) => calc.kernels.propagate(new Float64Array([7000, 0, 0, 0, 7.5, 1, 0, 8000, 100, -7, 0, 2]), new Float64Array([600, -900]), 398600, out),
+    lambert: (out) => calc.kernels.lambert(r1, r2, tof, 398600, { out }),
+  };
+  for (const [name, run] of Object.entries(cases)) {
+    const fresh = run();
+    assert.ok(fresh.every(Number.isFinite) && fresh.some((x) => x !== 0), name);
+    const out = new Float64Array(fresh.length).fill(NaN);
+    assert.equal(run(out), out, `${name}: the same array back`);
+    assert.deepEqual([...out], [...fresh], name);
+    const wrong = new Float64Array(fresh.length + 1);
+    const other = run(wrong);
+    assert.notEqual(other, wrong, `${name}: an out of another length is not used`);
+    assert.deepEqual([...other], [...fresh], name);
+  }
+  // Shrink, then grow back: the kept storage holds the longer call's tail in between.
+  const one = calc.kernels.lambert(r1.subarray(0, 3), r2.subarray(0, 3), tof.subarray(0, 1), 398600);
+  const all = calc.kernels.lambert(r1, r2, tof, 398600);
+  assert.equal(one.length, 6);
+  assert.deepEqual([...all.subarray(0, 6)], [...one]);
+  const E2 = calc.kernels.keplerE(M.subarray(0, 2), e.subarray(0, 2));
+  const E7 = calc.kernels.keplerE(M, e);
+  assert.equal(E2.length, 2);
+  assert.deepEqual([...E7.subarray(0, 2)], [...E2]);
+  // Each row is the same alone as in the batch.
+  for (let k = 0; k < 7; k++) assert.equal(calc.kernels.keplerE(M.subarray(k, k + 1), e.subarray(k, k + 1))[0], E7[k]);
+  // The points of a sampled orbit into a kept array, and a shorter sampling after a longer one.
+  const pts = calc.sampleOrbit(7000, 0.2, 50);
+  const kept = new Float64Array(100);
+  assert.equal(calc.sampleOrbit(7000, 0.2, 50, 0, kept), kept);
+  assert.deepEqual([...kept], [...pts]);
+  assert.deepEqual([...calc.sampleOrbit(7000, 0.2, 10)], [...calc.sampleOrbit(7000, 0.2, 10)]);
+  assert.equal(calc.sampleOrbit(7000, 0.2, 10).length, 20);
+  assert.equal(calc.sampleOrbit(-1, 0.2, 10).length, 0);
+});
