@@ -93,45 +93,34 @@ double xAtTmin(double lambda, int M) {
   return x;
 }
 
-// acos for the starter: in single precision formula 4.4.45 of Abramowitz & Stegun, Handbook of
-// Mathematical Functions (1964),
-// acos x = sqrt(1 - x) (a0 + a1 x + a2 x^2 + a3 x^3) for 0 <= x <= 1 with |error| <= 6.7e-5 rad,
-// and acos(-x) = pi - acos x; in double precision the library's.
-float acosStarter(float x) {
-  const float a = std::fabs(x);
-  const float r = std::sqrt(1.0f - a) * (1.5707288f + a * (-0.2121144f + a * (0.0742610f - 0.0187293f * a)));
-  return x >= 0.0f ? r : static_cast<float>(kPi) - r;
+// acos to about 5e-5 of its value for the starter: formula 4.4.45 of Abramowitz & Stegun,
+// Handbook of Mathematical Functions (1964), acos x = sqrt(1 - x) (a0 + a1 x + a2 x^2 + a3 x^3)
+// for 0 <= x <= 1, |error| <= 6.7e-5 rad (and relative near x = 1, where acos x ~ sqrt(2 (1 - x))),
+// with acos(-x) = pi - acos x. A starter only has to land in the Householder iteration's basin.
+double acosStarter(double x) {
+  const double a = std::fabs(x);
+  const double r = std::sqrt(1.0 - a) * (1.5707288 + a * (-0.2121144 + a * (0.0742610 - 0.0187293 * a)));
+  return x >= 0.0 ? r : kPi - r;
 }
-double acosStarter(double x) { return std::acos(x); }
+
+double twoThirds(double q) { return std::exp(std::log(q) * (2.0 / 3.0)); }  // q^(2/3), q > 0
 
 // Starting x (Izzo eqs. 30-31 with the corrected middle piece; poliastro 0.17's choice between
-// the two multi-revolution starters), in the floating type F.
-template <class F>
-double starterIn(double Td, double lambdad, int M, bool lowPath) {
-  const F T = static_cast<F>(Td), lambda = static_cast<F>(lambdad), one = 1, two = 2, pi = static_cast<F>(kPi);
-  auto twoThirds = [](F q) { return std::exp2(std::log2(q) * (F(2) / F(3))); };  // q^(2/3), q > 0
-  if (M == 0) {
-    const F T0 = acosStarter(lambda) + lambda * std::sqrt(one - lambda * lambda);
-    const F T1 = two * (one - lambda * lambda * lambda) / F(3);
-    if (T >= T0) return twoThirds(T0 / T) - one;
-    if (T < T1) return F(2.5) * T1 / T * (T1 - T) / (one - lambda * lambda * lambda * lambda * lambda) + one;
-    return std::exp2(std::log(T / T0) / std::log(T1 / T0)) - one;
-  }
-  const F ql = twoThirds((M * pi + pi) / (F(8) * T));
-  const F qr = twoThirds(F(8) * T / (M * pi));
-  const F xl = (ql - one) / (ql + one), xr = (qr - one) / (qr + one);
-  return lowPath ? std::fmax(xl, xr) : std::fmin(xl, xr);
-}
-
-// A starter only has to land in the Householder iteration's basin, so it is evaluated in single
-// precision, with acos to 6.7e-5 (acosStarter) and log2f, exp2f, a few times cheaper than their
-// double versions; the iteration converges to the same x in double precision (the bench's
-// 20,000 geometries take the same two Householder steps as from the double starter). Double precision where single would
-// round the geometry away: |lambda| within 1e-4 of 1 (1 - lambda^5 -> 0), or T outside
-// [1e-20, 1e20].
+// the two multi-revolution starters). Its T0 takes acosStarter: the iteration converges to the
+// same x (the bench's 20,000 geometries take the same two Householder steps as from the exact
+// acos).
 double starter(double T, double lambda, int M, bool lowPath) {
-  if (std::fabs(lambda) < 0.9999 && T > 1e-20 && T < 1e20) return starterIn<float>(T, lambda, M, lowPath);
-  return starterIn<double>(T, lambda, M, lowPath);
+  if (M == 0) {
+    const double T0 = acosStarter(lambda) + lambda * std::sqrt(1.0 - lambda * lambda);
+    const double T1 = 2.0 * (1.0 - lambda * lambda * lambda) / 3.0;
+    if (T >= T0) return twoThirds(T0 / T) - 1.0;
+    if (T < T1) return 2.5 * T1 / T * (T1 - T) / (1.0 - lambda * lambda * lambda * lambda * lambda) + 1.0;
+    return std::exp(std::log(2.0) * std::log(T / T0) / std::log(T1 / T0)) - 1.0;
+  }
+  const double ql = twoThirds((M * kPi + kPi) / (8.0 * T));
+  const double qr = twoThirds(8.0 * T / (M * kPi));
+  const double xl = (ql - 1.0) / (ql + 1.0), xr = (qr - 1.0) / (qr + 1.0);
+  return lowPath ? std::fmax(xl, xr) : std::fmin(xl, xr);
 }
 
 }  // namespace

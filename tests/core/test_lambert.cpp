@@ -193,12 +193,13 @@ TEST(Lambert, HyperbolicParabolicAndNearlyFullTransfers) {
   EXPECT_GE(land.cases, 55);  // 22 of the 80 dive below 1000 km on the long way
 }
 
-// The starter runs in single precision except where that would round the geometry away
-// (core/lambert.cpp, starter): |lambda| near 1 (short hops between nearly equal radii) and
-// extreme non-dimensional times. Both sides of each switch converge and land on r2. (A hop of
-// metres in a millisecond, T ~ 1e-6, is left out: T(x) there cancels six digits in Izzo's form,
-// and both this solver and its previous double-precision starter take over 30 iterations.)
-TEST(Lambert, StartersEitherSideOfSinglePrecision) {
+// The starter takes an approximate acos (core/lambert.cpp, acosStarter) and the iteration stops
+// without a last T(x) after a small enough step: both at the edges of the geometry, |lambda|
+// near 1 (short hops between nearly equal radii) and T up to 1.5e6, where x is within 1e-4 of
+// its pole at -1. Each converges and lands on r2. (A hop of metres in a millisecond, T ~ 1e-6,
+// is left out: T(x) there cancels six digits in Izzo's form, and the solver takes over 30
+// iterations with either acos in the starter.)
+TEST(Lambert, ConvergesAtTheEdgesOfTheGeometry) {
   Tally land;
   const Vector3d r1(7000, 0, 0);
   for (double ang : {1e-9, 1e-6, 1e-4, 2e-3, 0.05}) {  // |lambda| = 1 - 1.2e-19 ... 0.9988
