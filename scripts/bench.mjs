@@ -509,7 +509,8 @@ function sizeSection(results) {
   const site = { wasm: { bytes: 0, gzip: 0 }, JS: { bytes: 0, gzip: 0 }, CSS: { bytes: 0, gzip: 0 }, HTML: { bytes: 0, gzip: 0 }, other: { bytes: 0, gzip: 0 } };
   const files = {};
   for (const f of readdirSync(dist)) {
-    if (f === 'apsis.html' || !statSync(join(dist, f)).isFile()) continue;
+    // apsis-schema.json is for scripts; the page does not load it (scripts/bundle-web.mjs).
+    if (f === 'apsis.html' || f === 'apsis-schema.json' || !statSync(join(dist, f)).isFile()) continue;
     const b = readFileSync(join(dist, f));
     const z = gz(b);
     files[f] = { bytes: b.length, gzip: z };

@@ -10,6 +10,14 @@
 //     DecompressionStream inflates them.
 //   dist/apsis.html — one self-contained file: inline classic script (esbuild IIFE with the same
 //     wasm module inlined) and inline style, for file://, an LMS upload or offline use.
+//   dist/apsis-schema.json — the catalogue (calc.problems(), units(), sites(), presets(),
+//     orbits(), bodies()) as the core gives it, from the same .wasm run here in Node: for
+//     scripts and course pages that check inputs against the catalogue without loading the
+//     wasm (tests/node/static-schema.test.mjs checks it equals the core's). The page does not
+//     load it: carried in the bundle it cost 15.4 KB gzipped and moved the first result by
+//     -12 ms of 500 (within the noise; 9 cold loads of apsis.html each way, Chromium 156),
+//     since the page's start-up goes to parsing the script and building the DOM, not to
+//     problems().
 // Both carry a CSP <meta> (the single file's allows its own inline blocks by sha256 hash).
 import { build } from 'esbuild';
 import { createHash } from 'node:crypto';
@@ -21,7 +29,16 @@ import { coastModule } from './coastlines.mjs';
 const root = fileURLToPath(new URL('..', import.meta.url));
 const wasmDir = `${root}build/wasm/`;
 export const WASM_GLOBAL = 'apsisWasmGzipBase64';
+export const SCHEMA_PARTS = ['problems', 'units', 'sites', 'presets', 'orbits', 'bodies'];
 export const CSP = "default-src 'none'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'; img-src 'self' data: blob:";
+
+/** The catalogue as the core gives it (the facade over the split build, in Node), as JSON text. */
+export async function schemaText(wasmBytes) {
+  const { default: factory } = await import(pathToFileURL(`${wasmDir}apsis_split.mjs`).href);
+  const { createApsisFrom } = await import(pathToFileURL(`${root}wasm/facade.mjs`).href);
+  const calc = await createApsisFrom(factory, { wasmBinary: wasmBytes });
+  return JSON.stringify(Object.fromEntries(SCHEMA_PARTS.map((k) => [k, calc[k]()])));
+}
 
 const sha256 = (text) => `'sha256-${createHash('sha256').update(text).digest('base64')}'`;
 
@@ -30,7 +47,9 @@ export async function bundleWeb({ out = `${root}dist`, facade, quiet = false } =
   for (const f of ['apsis_split.mjs', 'apsis_split.wasm']) {
     await stat(wasmDir + f).catch(() => { throw new Error(`bundle-web: build/wasm/${f} is missing; run node scripts/build.mjs first`); });
   }
-  const wasmBase64 = gzipSync(await readFile(`${wasmDir}apsis_split.wasm`), { level: 9 }).toString('base64');
+  const wasmBytes = await readFile(`${wasmDir}apsis_split.wasm`);
+  const wasmBase64 = gzipSync(wasmBytes, { level: 9 }).toString('base64');
+  const schema = await schemaText(wasmBytes);
   const wasmModule = `export default "${wasmBase64}";\n`;
   // dist/apsis-wasm.js: one assignment of one string literal, and the split bundle's stand-in
   // for the module, which reads it back when apsis.js runs (after apsis-wasm.js, by defer order).
@@ -87,6 +106,7 @@ export async function bundleWeb({ out = `${root}dist`, facade, quiet = false } =
     writeFile(`${out}/apsis.js`, text(split)),
     writeFile(`${out}/apsis.css`, styleText),
     writeFile(`${out}/apsis-wasm.js`, wasmScript),
+    writeFile(`${out}/apsis-schema.json`, `${schema}\n`),
   ]);
 
   // The inline script must not close its own element; esbuild escapes </script in strings.

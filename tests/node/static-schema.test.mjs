@@ -1,0 +1,42 @@
+// The catalogue the build emits as static data (scripts/bundle-web.mjs writes
+// dist/apsis-schema.json, for scripts that check inputs against the catalogue without the wasm)
+// must be the core's own: compared here with calc.problems(), units(), sites(), presets(),
+// orbits() and bodies() of a fresh module, so the two cannot drift.
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { loadCalc } from './helpers.mjs';
+import { bundleWeb, SCHEMA_PARTS } from '../../scripts/bundle-web.mjs';
+import { createApsisFrom } from '../../wasm/facade.mjs';
+import factory from '../../build/wasm/apsis_single.mjs';
+
+const out = mkdtempSync(join(tmpdir(), 'apsis-schema-'));
+await bundleWeb({ out, quiet: true });
+const emitted = JSON.parse(readFileSync(join(out, 'apsis-schema.json'), 'utf8'));
+rmSync(out, { recursive: true, force: true });
+
+test('the static schema emitted by the build equals the core\'s catalogue', async () => {
+  const calc = await loadCalc();
+  assert.deepEqual(Object.keys(emitted).sort(), [...SCHEMA_PARTS].sort());
+  for (const part of SCHEMA_PARTS) assert.deepEqual(emitted[part], calc[part](), `${part}() differs from the build's static copy`);
+  // The catalogue's two parts: the 11 seed problems and this round's 12.
+  assert.ok(emitted.problems.length >= 23, `${emitted.problems.length} problems`);
+  const shape = emitted.problems.find((p) => p.id === 'orbit.shape');
+  assert.ok(shape?.inputs.some((i) => i.key === 'rp_km'), 'orbit.shape takes rp_km');
+  assert.ok(emitted.problems.find((p) => p.id === 'orbit.lambert')?.outputs.some((o) => o.key === 'tof_min_s'), 'orbit.lambert gives tof_min_s');
+});
+
+test('a facade given the static schema serves it, and still solves through the wasm', async () => {
+  const calc = await createApsisFrom(factory, {}, emitted);
+  assert.deepEqual(calc.problems(), emitted.problems);
+  // Each caller gets its own copy: changing one does not change the next.
+  calc.problems()[0].id = 'changed';
+  assert.equal(calc.problems()[0].id, emitted.problems[0].id);
+  const r = calc.solve('orbit.shape', { rp_km: 7000, ra_km: 10000, constants: 'course' });
+  assert.equal(r.ok, true);
+  // a = (rp + ra) / 2 and e = (ra - rp) / (ra + rp): 8500 km and 3/17.
+  assert.equal(r.outputs.a_km, 8500);
+  assert.ok(Math.abs(r.outputs.e - 3 / 17) < 1e-15, `e = ${r.outputs.e}`);
+});
