@@ -61,14 +61,24 @@ async function markTimes(page, names) {
   return h.jsonValue();
 }
 
+// The page's boot marks, in order (web/entry.mjs, web/app.mjs): the bundle starts running, the
+// calculator is ready (wasm compiled and instantiated), the first panel's result, every panel.
+export const BOOT_MARKS = ['apsis:script', 'apsis:calc', 'apsis:first-result', 'apsis:ready'];
+
+// A permalink whose inputs differ from the defaults: the first panel (orbit.shape) and one
+// further down (launch.azimuth), as a student's shared link would.
+export const PERMALINK = '#orbit.shape:rp_km=7100&orbit.shape:ra_km=12500&launch.azimuth:inc_deg=57&c=precise';
+
 /** One cold load in a fresh context: ms from navigation start to the marks. */
 async function loadOnce(browser, url, blank) {
   const ctx = await browser.newContext({ viewport: { width: 1280, height: 800 } });
   const page = await ctx.newPage();
   await page.goto(url, { waitUntil: 'commit' });
-  const [first, ready] = await markTimes(page, blank ? ['apsis:first-result', 'apsis:first-result'] : ['apsis:first-result', 'apsis:ready']);
+  const names = blank ? ['apsis:first-result', 'apsis:first-result'] : ['apsis:first-result', 'apsis:ready'];
+  const [first, ready] = await markTimes(page, names);
+  const boot = blank ? null : await page.evaluate((names) => names.map((n) => performance.getEntriesByName(n)[0]?.startTime ?? null), BOOT_MARKS);
   await ctx.close();
-  return { first, ready };
+  return { first, ready, boot };
 }
 
 const frame = 'new Promise((r) => requestAnimationFrame(r))';
@@ -124,23 +134,30 @@ export async function runPage({ distDir, tmpDir, loads = 7, inputs = 40, panMs =
   const out = { chromium: browser.version() };
   try {
     // 1. Navigation start → first result, interleaved over the four pages.
+    const single = pathToFileURL(join(distDir, 'apsis.html')).href;
     const targets = {
       index_http: [site.url, false],
+      permalink_http: [site.url + PERMALINK, false],
       blank_http: [blankSite.url, true],
-      single_file: [pathToFileURL(join(distDir, 'apsis.html')).href, false],
+      single_file: [single, false],
+      permalink_file: [single + PERMALINK, false],
       blank_file: [pathToFileURL(join(blankDir, 'blank.html')).href, true],
     };
-    const times = Object.fromEntries(Object.keys(targets).map((k) => [k, { first: [], ready: [] }]));
+    const times = Object.fromEntries(Object.keys(targets).map((k) => [k, { first: [], ready: [], boot: [] }]));
     await loadOnce(browser, site.url, false);  // warm the browser process (not counted)
     for (let r = 0; r < loads; r++) {
       for (const [name, [url, blank]] of Object.entries(targets)) {
         const t = await loadOnce(browser, url, blank);
         times[name].first.push(t.first);
         times[name].ready.push(t.ready);
+        if (t.boot) times[name].boot.push(t.boot);
       }
     }
     out.first_result_ms = Object.fromEntries(Object.entries(times).map(([k, v]) => [k, summary(v.first)]));
-    out.ready_ms = { index_http: summary(times.index_http.ready), single_file: summary(times.single_file.ready) };
+    const pages = Object.keys(targets).filter((k) => !targets[k][1]);
+    out.ready_ms = Object.fromEntries(pages.map((k) => [k, summary(times[k].ready)]));
+    // The trace: the median time of each boot mark after navigation start.
+    out.boot_marks_ms = Object.fromEntries(pages.map((k) => [k, Object.fromEntries(BOOT_MARKS.map((m, j) => [m.slice(6), pct(times[k].boot.map((b) => b[j]).filter((x) => x != null), 0.5)]))]));
     log(`page: loads done (${loads} per page)`);
 
     // 2. Input latency on dist/index.html over http.

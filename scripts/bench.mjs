@@ -431,12 +431,16 @@ function pageBudgets(results) {
   add('calc.solve from JS ≤ 2× the native solve (orbit.shape)', `${num(solveRatio)}×`, solveRatio, (v) => v <= 2);
   const f = results.page?.first_result_ms, r = results.page?.ready_ms;
   if (f) {
-    const d1 = f.index_http.p50 - f.blank_http.p50, d2 = f.single_file.p50 - f.blank_file.p50;
-    add('first result ≤ 20 ms after a blank page: index.html over http', `+${num(d1)} ms`, d1, (v) => v <= 20);
-    add('first result ≤ 20 ms after a blank page: apsis.html from file://', `+${num(d2)} ms`, d2, (v) => v <= 20);
-    const d3 = r.index_http.p50 - f.blank_http.p50, d4 = r.single_file.p50 - f.blank_file.p50;
-    add('all panels ready ≤ 100 ms after a blank page: index.html over http', `+${num(d3)} ms`, d3, (v) => v <= 100);
-    add('all panels ready ≤ 100 ms after a blank page: apsis.html from file://', `+${num(d4)} ms`, d4, (v) => v <= 100);
+    for (const [k, what, blank] of PAGE_ROWS) {
+      if (!f[k]) continue;
+      const d = f[k].p50 - f[blank].p50;
+      add(`first result ≤ 20 ms after a blank page: ${what}`, `+${num(d)} ms`, d, (v) => v <= 20);
+    }
+    for (const [k, what, blank] of PAGE_ROWS) {
+      if (!r[k]) continue;
+      const d = r[k].p50 - f[blank].p50;
+      add(`all panels ready ≤ 100 ms after a blank page: ${what}`, `+${num(d)} ms`, d, (v) => v <= 100);
+    }
   }
   const L = results.page?.input_latency_ms?.panel_input;
   if (L && !L.error) add('input handler p95 ≤ 4 ms (orbit.shape panel input; paint times in 4c)', `${num(L.handler_p95)} ms`, L.handler_p95, (v) => v <= 4);
@@ -452,17 +456,35 @@ function pageBudgets(results) {
 // ---------------------------------------------------------------------------------------------
 // Section 4: the page
 
+// [bench/page.mjs target, what it is, its blank page]
+const PAGE_ROWS = [
+  ['index_http', 'index.html over http', 'blank_http'],
+  ['permalink_http', 'index.html over http, a permalink off the defaults', 'blank_http'],
+  ['single_file', 'apsis.html from file://', 'blank_file'],
+  ['permalink_file', 'apsis.html from file://, a permalink off the defaults', 'blank_file'],
+];
+
 async function pageSection(tmp, results) {
   if (!(await waitFor(['dist/index.html', 'dist/apsis.html', 'dist/apsis.js', 'dist/apsis-wasm.js']))) return;
-  const { runPage } = await import('../bench/page.mjs');
+  const { runPage, PERMALINK } = await import('../bench/page.mjs');
   const p = await runPage({ distDir: join(root, 'dist'), tmpDir: tmp, loads: QUICK ? 3 : 7, inputs: QUICK ? 15 : 40, panMs: QUICK ? 1500 : 2500, log: note });
   results.page = p;
   const f = p.first_result_ms, r = p.ready_ms;
   const s = (x) => (x ? `${num(x.p50)} [${num(x.min)}–${num(x.max)}]` : 'n/a');
-  table('4a. The page: navigation start → performance.mark(\'apsis:first-result\'), ms (median [min–max])', ['page', 'first result', 'blank page, same way', 'difference', 'all panels (apsis:ready)', 'budget'], [
-    ['dist/index.html over http (serve.mjs)', s(f.index_http), s(f.blank_http), num(f.index_http.p50 - f.blank_http.p50), s(r.index_http), '—'],
-    ['dist/apsis.html from file://', s(f.single_file), s(f.blank_file), num(f.single_file.p50 - f.blank_file.p50), s(r.single_file), '—'],
-  ], [`${f.index_http.n} cold loads per page (a fresh browser context each), interleaved; Chromium ${p.chromium}, headless, loopback.`]);
+  table('4a. The page: navigation start → performance.mark(\'apsis:first-result\'), ms (median [min–max])', ['page', 'first result', 'blank page, same way', 'difference', 'all panels (apsis:ready)', 'budget'],
+    PAGE_ROWS.filter(([k]) => f[k]).map(([k, what, blank]) => [what, s(f[k]), s(f[blank]), num(f[k].p50 - f[blank].p50), s(r[k]), '—']),
+    [`${f.index_http.n} cold loads per page (a fresh browser context each), interleaved; Chromium ${p.chromium}, headless, loopback.`,
+      `The permalink: ${PERMALINK}.`]);
+  const B = p.boot_marks_ms;
+  if (B) {
+    table('4a (trace). Where the time goes: median ms after navigation start of each boot mark, and the step from the one before', ['page', 'script runs (apsis:script)', 'wasm ready (apsis:calc)', 'first result', 'all panels'],
+      PAGE_ROWS.filter(([k]) => B[k]).map(([k, what]) => {
+        const m = B[k], c = (t, prev) => `${num(t)} (+${num(t - prev)})`;
+        return [what, num(m.script), c(m.calc, m.script), c(m['first-result'], m.calc), c(m.ready, m['first-result'])];
+      }),
+      ['apsis:script: the bundle starts running (web/entry.mjs), after the HTML and the script are loaded and parsed; apsis:calc: the wasm is decoded,',
+        'compiled and instantiated (web/app.mjs); first result: the catalogue read, the header and the first panel built and solved; all panels: the rest of the page.']);
+  }
   const L = p.input_latency_ms;
   const lrow = (name, x) => (x.error ? [name, 'n/a', 'n/a', x.error, '', '—'] : [name, num(x.p50), num(x.p95), num(x.handler_p50), num(x.frames_p50, 1), '—']);
   table('4b. Input event → redrawn output text and canvases, ms', ['input', 'p50', 'p95', 'handler p50', 'frames', 'budget'], [

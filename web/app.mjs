@@ -48,6 +48,7 @@ export async function start(load) {
   let calc;
   try {
     calc = await load();
+    performance.mark('apsis:calc');
   } catch (e) {
     status.textContent = `The calculator could not start: ${String(e?.message ?? e).slice(0, 200)}`;
     status.classList.add('error');

@@ -9,6 +9,10 @@ import { createApsisFrom } from '../wasm/facade.mjs';
 import wasmGzipBase64 from './apsis-wasm.js';
 import { start } from './app.mjs';
 
+// The boot marks npm run bench reads as its trace (bench/page.mjs BOOT_MARKS): this bundle
+// starts running here; app.mjs marks apsis:calc, apsis:first-result and apsis:ready.
+performance.mark('apsis:script');
+
 function bytesOf(base64) {
   if (Uint8Array.fromBase64) return Uint8Array.fromBase64(base64);
   const bin = atob(base64);
