@@ -28,5 +28,16 @@ export function watchScrollers(root) {
     }
   };
   scan(root);
-  new MutationObserver((records) => { for (const r of records) for (const n of r.addedNodes) scan(n.parentElement ?? n); }).observe(root, { childList: true, subtree: true });
+  // Each added element's own subtree (rescanning its parent's, as before, went over every
+  // panel's earlier nodes again for each node added while the page is built); one added to a
+  // scroller already watched is watched as its other children are.
+  new MutationObserver((records) => {
+    for (const r of records) {
+      for (const n of r.addedNodes) {
+        if (!(n instanceof Element)) continue;
+        scan(n);
+        if (seen.has(r.target)) sizes.observe(n);
+      }
+    }
+  }).observe(root, { childList: true, subtree: true });
 }
