@@ -3,7 +3,7 @@
 // Zoom (wheel, pinch, buttons, + and -), pan (drag, arrow keys), fit; hover readout via solve.
 import { h, replaceKids, selectOf, newId } from './dom.mjs';
 import { formatNumber, readNumber } from './format.mjs';
-import { createPlot, drawAxes, label, toolbar, tone, isDark, COLORS, INK, MUTED } from './plot.mjs';
+import { createPlot, drawAxes, label, labelPlacer, toolbar, tone, isDark, COLORS, INK, MUTED } from './plot.mjs';
 
 const MARGIN = { l: 62, r: 10, t: 10, b: 24 };
 const SAMPLES = 721;
@@ -131,16 +131,11 @@ export function createOrbitPlot(app) {
     // A marker's label goes at (dx, dy) from it, else mirrored left, below or further out,
     // wherever it stays in the frame and overlaps no label drawn before nor the legend; else it is left out
     // (the marker stays). The boxes are in the canvas's data-labels.
-    const placed = data.map((d, k) => ['', box.x + 6, box.y + 6 + 16 * k, box.x + 30 + ctx.measureText(d.orbit.name).width, box.y + 22 + 16 * k]);
-    const tag = (text, sx, sy, color, dx, dy) => {
-      const wd = ctx.measureText(text).width;
-      for (const [x, y] of [[dx, dy], [dx, -dy], [-dx - wd, dy], [-dx - wd, -dy], [dx, 2.6 * dy], [dx, -2.6 * dy]]) {
-        const b = [text, sx + x - 2, sy + y - 8, sx + x + wd + 2, sy + y + 8];
-        if (b[1] < box.x || b[3] > box.x + box.w || b[2] < box.y || b[4] > box.y + box.h || placed.some((p) => b[1] < p[3] && p[1] < b[3] && b[2] < p[4] && p[2] < b[4])) continue;
-        placed.push(b);
-        return label(ctx, text, sx + x, sy + y, color);
-      }
-    };
+    const labels = labelPlacer(ctx, box);
+    const placed = labels.boxes;
+    data.forEach((d, k) => placed.push(['', box.x + 6, box.y + 6 + 16 * k, box.x + 30 + ctx.measureText(d.orbit.name).width, box.y + 22 + 16 * k]));
+    const tag = (text, sx, sy, color, dx, dy) => labels.place(text,
+      [[sx + dx, sy + dy], [sx + dx, sy - dy], [sx - dx, sy + dy, 'right'], [sx - dx, sy - dy, 'right'], [sx + dx, sy + 2.6 * dy], [sx + dx, sy - 2.6 * dy]], color);
     data.forEach((d, k) => {
       ctx.strokeStyle = tone(d.color);
       ctx.lineWidth = 2;

@@ -187,6 +187,38 @@ export function label(ctx, text, x, y, color = INK, align = 'left', baseline = '
   ctx.restore();
 }
 
+/** Labels that do not overlap (the orbit drawing, the solar view). place() draws a text at the
+ *  first of its spots [x, y, align = 'left'] whose box stays inside `frame` ({ x, y, w, h }; none:
+ *  anywhere) and overlaps no box placed before, and returns false when none fits; put() draws
+ *  and records one regardless. Boxes are [text, left, top, right, bottom]: the text's width plus
+ *  2 px each side, 8 px above and below its middle baseline. */
+export function labelPlacer(ctx, frame = null) {
+  const boxes = [];
+  const boxOf = (text, x, y, align) => {
+    const wd = ctx.measureText(text).width, left = align === 'right' ? x - wd : x;
+    return [text, left - 2, y - 8, left + wd + 2, y + 8];
+  };
+  const inFrame = (b) => !frame || (b[1] >= frame.x && b[3] <= frame.x + frame.w && b[2] >= frame.y && b[4] <= frame.y + frame.h);
+  const clear = (b) => !boxes.some((p) => b[1] < p[3] && p[1] < b[3] && b[2] < p[4] && p[2] < b[4]);
+  return {
+    boxes,
+    put(text, x, y, color, align = 'left') {
+      boxes.push(boxOf(text, x, y, align));
+      label(ctx, text, x, y, color, align);
+    },
+    place(text, spots, color) {
+      for (const [x, y, align = 'left'] of spots) {
+        const b = boxOf(text, x, y, align);
+        if (!inFrame(b) || !clear(b)) continue;
+        boxes.push(b);
+        label(ctx, text, x, y, color, align);
+        return true;
+      }
+      return false;
+    },
+  };
+}
+
 /** A toolbar of buttons: [[text, onclick, ariaLabel?], …]. */
 export function toolbar(label, buttons) {
   return h('div', { class: 'toolbar noprint', role: 'toolbar', 'aria-label': label },

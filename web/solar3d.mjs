@@ -5,7 +5,7 @@
 // Question 4's answer in words, and the real-element rows of the orbit results table.
 import { h } from './dom.mjs';
 import { formatNumber } from './format.mjs';
-import { createPlot, drawAxes, label, toolbar, tone, COLORS, INK, MUTED } from './plot.mjs';
+import { createPlot, drawAxes, label, labelPlacer, toolbar, tone, COLORS, INK, MUTED } from './plot.mjs';
 import { dataTable } from './table.mjs';
 
 // [id, label, colour]: Standish's Table 1 planets, then the JPL Small-Body Database orbits.
@@ -178,7 +178,10 @@ export function createSolarView(app) {
     });
     ctx.fillStyle = tone('#f59e0b');
     ctx.beginPath(); ctx.arc(cx, cy, 6, 0, 7); ctx.fill();
-    label(ctx, 'Sun', cx + 8, cy + 10, MUTED);
+    // The Sun's, the MOID's and the scale's labels first, so no body's name is written over them.
+    const labels = labelPlacer(ctx, { x: 0, y: 0, w, h: hh });
+    labels.put(`${iso(jd)} · sizes not to scale · ${formatNumber(1 / scale * 100, { sig: 2 })} au per 100 px`, 8, hh - 12, MUTED);
+    labels.put('Sun', cx + 8, cy + 10, MUTED);
     if (moid.ok) {
       const o = moid.outputs, q = [o.x1_km, o.y1_km, o.z1_km, o.x2_km, o.y2_km, o.z2_km].map((v) => v / auKm);
       ctx.strokeStyle = INK; ctx.lineWidth = 2.5;
@@ -186,11 +189,10 @@ export function createSolarView(app) {
       // The label outward from the Sun, clear of the crowded middle, and kept inside the canvas.
       const px = sx(q[3], q[4]), py = sy(q[3], q[4], q[5]), d = Math.hypot(px - cx, py - cy) || 1;
       const text = `MOID ${au(o.moid_au)}`, tw = ctx.measureText(text).width + 6, lx = px + (40 * (px - cx)) / d;
-      label(ctx, text, px < cx ? Math.max(tw, lx) : Math.min(w - tw, lx), py + (40 * (py - cy)) / d, INK, px < cx ? 'right' : 'left');
+      labels.put(text, px < cx ? Math.max(tw, lx) : Math.min(w - tw, lx), py + (40 * (py - cy)) / d, INK, px < cx ? 'right' : 'left');
     }
     if (!bad) {
       ctx.lineWidth = 1;
-      const placed = [[cx, cy]];   // labels skip a spot already labelled (the Sun's included)
       BODIES.forEach(([, name, color], k) => {
         ctx.strokeStyle = ctx.fillStyle = tone(color);
         ctx.globalAlpha = 0.5;
@@ -200,10 +202,9 @@ export function createSolarView(app) {
         ctx.globalAlpha = 1;
         const x = sx(pos[3 * k], pos[3 * k + 1]), y = sy(pos[3 * k], pos[3 * k + 1], pos[3 * k + 2]);
         ctx.beginPath(); ctx.arc(x, y, k > 7 ? 3 : 4.5, 0, 7); ctx.fill();
-        if (placed.every(([u, v]) => Math.abs(u - x) > 44 || Math.abs(v - y) > 13)) { label(ctx, name, x + 6, y - 7, color); placed.push([x, y]); }
+        labels.place(name, [[x + 6, y - 7], [x + 6, y + 8], [x - 6, y - 7, 'right'], [x - 6, y + 8, 'right']], color);
       });
     }
-    label(ctx, `${iso(jd)} · sizes not to scale · ${formatNumber(1 / scale * 100, { sig: 2 })} au per 100 px`, 8, hh - 12, MUTED);
     if (running()) plot.request();
   }
 

@@ -4,7 +4,7 @@
 // lies outside the site's allowed range (core/sites.cpp) is greyed out.
 import { h } from './dom.mjs';
 import { formatNumber } from './format.mjs';
-import { createPlot, drawAxes, label, toolbar, tone, INK, MUTED } from './plot.mjs';
+import { createPlot, drawAxes, label, labelPlacer, toolbar, tone, INK, MUTED } from './plot.mjs';
 
 const C = { north: '#1f5fbf', south: '#c2410c' };
 const f = (v) => formatNumber(v, { digits: 2 });
@@ -42,6 +42,11 @@ export function createWindowPlot(source) {
     drawAxes(ctx, { w, h: ht, box, x0: 0, x1: 24, y0: -0.5, y1: 3.5, sx, sy: () => -99, xUnit: 'UTC, hours of the day', xStep: 3, yStep: 99 });
     if (!info) return;
     for (let d = 0; d < 4; d++) label(ctx, d ? `+${d} d` : info.date.slice(5), box.x - 4, sy(d), INK, 'right');
+    // Every window's mark first, then its label beside it where it covers no other mark or label:
+    // right of the mark, else left, else without the azimuth (on a phone two windows of a day sit
+    // about 100 px apart); the readout on hover has it all.
+    const labels = labelPlacer(ctx, box);
+    for (const win of wins) labels.boxes.push(['', sx(win.hour) - 7, sy(win.day) - 14, sx(win.hour) + 7, sy(win.day) + 14]);
     for (const win of wins) {
       const x = sx(win.hour), y = sy(win.day), c = win.ok ? tone(C[win.dir]) : MUTED;
       ctx.strokeStyle = ctx.fillStyle = c;
@@ -50,8 +55,9 @@ export function createWindowPlot(source) {
       ctx.beginPath(); ctx.moveTo(x, y - 14); ctx.lineTo(x, y + 14); ctx.stroke();
       ctx.setLineDash([]);
       if (!win.ok) { ctx.beginPath(); ctx.moveTo(x - 6, y - 6); ctx.lineTo(x + 6, y + 6); ctx.stroke(); }
-      const right = x > box.x + box.w - 120;
-      label(ctx, `${win.dir === 'north' ? 'N' : 'S'} ${win.time.slice(11, 16)}  ${f(win.az)}°`, x + (right ? -6 : 6), y + (win.dir === 'north' ? -8 : 8), win.ok ? C[win.dir] : MUTED, right ? 'right' : 'left');
+      const short = `${win.dir === 'north' ? 'N' : 'S'} ${win.time.slice(11, 16)}`, ly = y + (win.dir === 'north' ? -8 : 8);
+      const spots = [[x + 9, ly], [x - 9, ly, 'right']], color = win.ok ? C[win.dir] : MUTED;
+      if (!labels.place(`${short}  ${f(win.az)}°`, spots, color)) labels.place(short, spots, color);
     }
   }
 
