@@ -15,9 +15,8 @@
 //     scripts and course pages that check inputs against the catalogue without loading the
 //     wasm (tests/node/static-schema.test.mjs checks it equals the core's). The page does not
 //     load it: carried in the bundle it cost 15.4 KB gzipped and moved the first result by
-//     -12 ms of 500 (within the noise; 9 cold loads of apsis.html each way, Chromium 156),
-//     since the page's start-up goes to parsing the script and building the DOM, not to
-//     problems().
+//     -12 ms of 500 (within the noise; 9 cold loads of apsis.html each way, Chromium 156):
+//     problems() fell from 61 to 9 ms, but the larger script started running 60 ms later.
 // Both carry a CSP <meta> (the single file's allows its own inline blocks by sha256 hash).
 import { build } from 'esbuild';
 import { createHash } from 'node:crypto';

@@ -91,7 +91,6 @@ val inclinationCurve(double lat, int n) { return view(apsis::inclinationCurve(la
 
 std::vector<double> fromJs(const val& a) { return emscripten::convertJSArrayToNumberVector<double>(a); }
 
-
 val keplerE(const val& M, const val& e) {
   const std::vector<double>& m = input(0, M);
   const std::vector<double>& ecc = input(1, e);
@@ -116,6 +115,7 @@ val coe2rv(const val& elements, double mu) {
   apsis::coe2rvBatch(el.data(), mu, output(el.size() / 6 * 6), el.size() / 6);
   return bufferView();
 }
+// Batched propagation and Lambert: n rows in, n rows out; a failed row is zeros (core headers).
 val propagateStates(const val& states, const val& dts, double mu) {
   const std::vector<double>& s = input(0, states);
   const std::vector<double>& t = input(1, dts);
@@ -132,6 +132,8 @@ val lambertBatch(const val& r1s, const val& r2s, const val& tofs, double mu, int
   apsis::lambertBatch(a.data(), b.data(), t.data(), mu, output(6 * n), n, revs < 0 ? 0 : revs, prograde, lowPath);
   return bufferView();
 }
+// Ground track (core/groundtrack.hpp): 4 numbers (t s, lat rad, lon rad, r km) per point, then
+// the same for the ticks every tickS seconds; "input" names the bad input ("" when ok).
 val groundTrack(const val& state, double thetaG0, double omega, double mu, double duration, int n, double tickS) {
   const std::vector<double> s = fromJs(state);
   std::vector<double> out;

@@ -42,20 +42,19 @@ function failure(input, message) {
   return { ok: false, error: { input, message } };
 }
 
+// How a ground-track error names its input (core/groundtrack.hpp trackStatusInput); others by key.
+const TRACK_INPUTS = { points: 'number of points (1 to 100000)', duration: 'duration (s)', theta_g: 'θ_g (rad)' };
+
 /**
  * Wraps an Emscripten module factory (MODULARIZE=1) as the Apsis API.
  * @param {(opts?: object) => Promise<any>} factory
  * @param {object} [moduleOptions] passed to the factory (wasmBinary, locateFile, …)
- * @param {object} [schema] the catalogue as the build emits it (see below)
+ * @param {object} [schema] the catalogue this same module gives ({ problems, units, sites,
+ *   presets, orbits, bodies }, as scripts/bundle-web.mjs writes it to dist/apsis-schema.json):
+ *   served instead of asking the wasm.
  */
-// How a ground-track error names its input (core/groundtrack.hpp trackStatusInput); others by key.
-const TRACK_INPUTS = { points: 'number of points (1 to 100000)', duration: 'duration (s)', theta_g: 'θ_g (rad)' };
-
 export async function createApsisFrom(factory, moduleOptions = {}, schema = null) {
   const m = await factory({ ...moduleOptions });
-  // schema: the catalogue this same module gives ({ problems, units, sites, presets, orbits,
-  // bodies }, as scripts/bundle-web.mjs writes it at build time), served instead of asking the
-  // wasm, so a page need not build and parse it at start-up.
   const cache = new Map(schema ? Object.entries(schema) : []);
   // Schema texts carry their numbers as "\u0001<index>" strings into one Float64Array.
   const parseWire = (text) => {
