@@ -74,11 +74,10 @@ async function loadOnce(browser, url, blank) {
   const ctx = await browser.newContext({ viewport: { width: 1280, height: 800 } });
   const page = await ctx.newPage();
   await page.goto(url, { waitUntil: 'commit' });
-  const names = blank ? ['apsis:first-result', 'apsis:first-result'] : ['apsis:first-result', 'apsis:ready'];
-  const [first, ready] = await markTimes(page, names);
-  const boot = blank ? null : await page.evaluate((names) => names.map((n) => performance.getEntriesByName(n)[0]?.startTime ?? null), BOOT_MARKS);
+  // A blank page marks its first result only; the page marks all of BOOT_MARKS.
+  const boot = await markTimes(page, blank ? ['apsis:first-result'] : BOOT_MARKS);
   await ctx.close();
-  return { first, ready, boot };
+  return blank ? { first: boot[0], ready: boot[0], boot: null } : { first: boot[2], ready: boot[3], boot };
 }
 
 const frame = 'new Promise((r) => requestAnimationFrame(r))';
@@ -133,7 +132,7 @@ export async function runPage({ distDir, tmpDir, loads = 7, inputs = 40, panMs =
   const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: CHROMIUM_ARGS });
   const out = { chromium: browser.version() };
   try {
-    // 1. Navigation start → first result, interleaved over the four pages.
+    // 1. Navigation start → first result, interleaved over the six pages (four of the page, two blank).
     const single = pathToFileURL(join(distDir, 'apsis.html')).href;
     const targets = {
       index_http: [site.url, false],
@@ -157,7 +156,7 @@ export async function runPage({ distDir, tmpDir, loads = 7, inputs = 40, panMs =
     const pages = Object.keys(targets).filter((k) => !targets[k][1]);
     out.ready_ms = Object.fromEntries(pages.map((k) => [k, summary(times[k].ready)]));
     // The trace: the median time of each boot mark after navigation start.
-    out.boot_marks_ms = Object.fromEntries(pages.map((k) => [k, Object.fromEntries(BOOT_MARKS.map((m, j) => [m.slice(6), pct(times[k].boot.map((b) => b[j]).filter((x) => x != null), 0.5)]))]));
+    out.boot_marks_ms = Object.fromEntries(pages.map((k) => [k, Object.fromEntries(BOOT_MARKS.map((m, j) => [m.slice(6), pct(times[k].boot.map((b) => b[j]), 0.5)]))]));
     log(`page: loads done (${loads} per page)`);
 
     // 2. Input latency on dist/index.html over http.
