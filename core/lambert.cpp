@@ -144,6 +144,20 @@ class Solver {
   // when there is no solution to iterate for.
   bool setup(const Eigen::Vector3d& r1, const Eigen::Vector3d& r2, double tof, double mu, int revs, bool prograde,
              bool lowPath, std::vector<LambertIterate>* log, bool full) {
+    // Every solve starts from the same state, so one Solver serves a whole batch: the fields
+    // below are the ones read before this solve writes them (on a failure, status and input
+    // are the result). A Solver built per row instead was zero-filled through memset, which
+    // took 19% of the batch's time in wasm, whose -Oz libc copies byte by byte (a V8 profile).
+    out.status = LambertStatus::ok;
+    out.input = nullptr;
+    out.dnu = 0;
+    out.tofMin = 0;
+    out.xTmin = 0;
+    out.iterations = 0;
+    it_ = 0;
+    done_ = false;
+    lo_ = -1.0;
+    hi_ = INFINITY;
     log_ = log;
     revs_ = revs;
     if (!(std::isfinite(mu) && mu > 0.0)) return fail(LambertStatus::badInput, "mu");
@@ -349,8 +363,8 @@ std::size_t lambertBatch(const double* r1s, const double* r2s, const double* tof
   // Node 2 lanes take 7-11% less than 1).
   constexpr std::size_t kLanes = 2;
   std::size_t k = 0;
+  Solver S[kLanes];
   for (; k + kLanes <= n; k += kLanes) {
-    Solver S[kLanes];
     bool ok[kLanes];
     for (std::size_t l = 0; l < kLanes; ++l)
       ok[l] = S[l].setup(vec(r1s + 3 * (k + l)), vec(r2s + 3 * (k + l)), tofs[k + l], mu, revs, prograde, lowPath, nullptr, false);

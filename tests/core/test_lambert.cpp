@@ -220,27 +220,46 @@ TEST(Lambert, ConvergesAtTheEdgesOfTheGeometry) {
 }
 
 TEST(Lambert, BatchEqualsSingleCalls) {
-  Rng rng(802);
-  const std::size_t n = 41;  // odd: the batch solves two rows at a time and the last one alone
-  std::vector<double> r1s(3 * n), r2s(3 * n), tofs(n), out(6 * n);
-  std::vector<int> status(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const Vector3d a = randomVector(rng, 7000, 40000), b = randomVector(rng, 7000, 40000);
-    for (int j = 0; j < 3; ++j) { r1s[3 * k + j] = a[j]; r2s[3 * k + j] = b[j]; }
-    tofs[k] = rng.uniform(600, 40000);
-  }
-  tofs[3] = -1.0;                                          // bad
-  for (int j = 0; j < 3; ++j) r2s[3 * 5 + j] = 2 * r1s[3 * 5 + j];  // collinear
-  EXPECT_EQ(lambertBatch(r1s.data(), r2s.data(), tofs.data(), kMu, out.data(), n, 0, true, true, status.data()), 2u);
-  EXPECT_EQ(status[3], static_cast<int>(LambertStatus::badInput));
-  EXPECT_EQ(status[5], static_cast<int>(LambertStatus::collinear));
-  for (std::size_t k = 0; k < n; ++k) {
-    if (k == 3 || k == 5) { for (int j = 0; j < 6; ++j) EXPECT_EQ(out[6 * k + j], 0.0); continue; }
-    const LambertSolution L = lambert({r1s[3 * k], r1s[3 * k + 1], r1s[3 * k + 2]}, {r2s[3 * k], r2s[3 * k + 1], r2s[3 * k + 2]}, tofs[k], kMu);
-    for (int j = 0; j < 3; ++j) {
-      EXPECT_EQ(out[6 * k + j], L.v1[j]);
-      EXPECT_EQ(out[6 * k + 3 + j], L.v2[j]);
+  // The batch reuses its solvers from row to row: every branch, with failing rows between
+  // solved ones (a bad tof, a collinear pair, and for revs >= 1 transfers too short for them),
+  // must give each row what a call of its own gives.
+  struct Case { int revs; bool lowPath; double tofMax; };
+  for (const Case c : {Case{0, true, 40000}, Case{1, true, 250000}, Case{1, false, 250000}, Case{2, false, 400000}}) {
+    SCOPED_TRACE(testing::Message() << "revs " << c.revs << (c.lowPath ? " low" : " high") << " path");
+    Rng rng(802 + c.revs);
+    const std::size_t n = 41;  // odd: the batch solves two rows at a time and the last one alone
+    std::vector<double> r1s(3 * n), r2s(3 * n), tofs(n), out(6 * n);
+    std::vector<int> status(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const Vector3d a = randomVector(rng, 7000, 40000), b = randomVector(rng, 7000, 40000);
+      for (int j = 0; j < 3; ++j) { r1s[3 * k + j] = a[j]; r2s[3 * k + j] = b[j]; }
+      tofs[k] = rng.uniform(600, c.tofMax);
     }
+    tofs[3] = -1.0;                                                   // bad
+    for (int j = 0; j < 3; ++j) r2s[3 * 5 + j] = 2 * r1s[3 * 5 + j];  // collinear
+    const std::size_t failures =
+        lambertBatch(r1s.data(), r2s.data(), tofs.data(), kMu, out.data(), n, c.revs, true, c.lowPath, status.data());
+    EXPECT_EQ(status[3], static_cast<int>(LambertStatus::badInput));
+    EXPECT_EQ(status[5], static_cast<int>(LambertStatus::collinear));
+    std::size_t solved = 0, failed = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const LambertSolution L = lambert({r1s[3 * k], r1s[3 * k + 1], r1s[3 * k + 2]}, {r2s[3 * k], r2s[3 * k + 1], r2s[3 * k + 2]},
+                                        tofs[k], kMu, c.revs, true, c.lowPath);
+      ASSERT_EQ(status[k], static_cast<int>(L.status)) << "row " << k;
+      if (L.status != LambertStatus::ok) {
+        ++failed;
+        for (int j = 0; j < 6; ++j) EXPECT_EQ(out[6 * k + j], 0.0);
+        continue;
+      }
+      ++solved;
+      for (int j = 0; j < 3; ++j) {
+        EXPECT_EQ(out[6 * k + j], L.v1[j]) << "row " << k;
+        EXPECT_EQ(out[6 * k + 3 + j], L.v2[j]) << "row " << k;
+      }
+    }
+    EXPECT_EQ(failures, failed);
+    EXPECT_GE(solved, 10u);  // the rows solved are most of them, not a few
+    if (c.revs > 0) EXPECT_GT(failed, 2u);  // some transfers too short for revs, between solved rows
   }
 }
 
