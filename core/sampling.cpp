@@ -17,9 +17,14 @@ std::vector<double> sampleOrbit(double p, double e, int n, double rMax) {
 }
 
 void sampleOrbit(double p, double e, int n, double rMax, std::vector<double>& xy) {
-  xy.clear();
-  if (!(p > 0) || !(e >= 0) || !std::isfinite(p) || !std::isfinite(e) || n < 2 || n > 1000000) return;
+  if (!(p > 0) || !(e >= 0) || !std::isfinite(p) || !std::isfinite(e) || n < 2 || n > 1000000) {
+    xy.clear();
+    return;
+  }
   if (!(rMax > 0) || !std::isfinite(rMax)) rMax = 20.0 * p;
+  // Every point below is written, so a vector kept at this size from the last call is not
+  // cleared first: the zero-fill of a resize from empty took half of the sampling's time in
+  // wasm (libc++ at -Oz constructs element by element; a V8 profile of the bench's redraws).
   xy.resize(2 * static_cast<std::size_t>(n));
   const double last = n - 1;
   if (e < 1.0) {

@@ -163,6 +163,22 @@ TEST(Sampling, OrbitPointsLieOnTheirConic) {
   EXPECT_TRUE(sampleOrbit(1000, INFINITY, 10, 0).empty());
 }
 
+TEST(Sampling, AKeptVectorGivesWhatAFreshOneGives) {
+  // The redraws pass the same vector every time (wasm/bindings.cpp): whatever it held before,
+  // of whatever size, the points are those of a fresh vector, and bad input empties it.
+  struct Call { double p, e; int n; double rMax; };
+  const Call calls[] = {{8000, 0.3, 300, 0}, {8000, 0.3, 300, 0}, {20000, 1.8, 100, 90000}, {12000, 1.0, 257, 60000},
+                        {0, 0.5, 10, 0},     {7000, 0.0, 64, 0},  {7000, 0.0, 640, 0}};
+  std::vector<double> kept;
+  for (const Call& c : calls) {
+    SCOPED_TRACE(testing::Message() << "p " << c.p << " e " << c.e << " n " << c.n);
+    sampleOrbit(c.p, c.e, c.n, c.rMax, kept);
+    const std::vector<double> fresh = sampleOrbit(c.p, c.e, c.n, c.rMax);
+    EXPECT_EQ(kept, fresh);
+    EXPECT_EQ(kept.size(), c.p > 0 ? 2u * c.n : 0u);
+  }
+}
+
 TEST(Sampling, InclinationCurveAndBatches) {
   // inclinationCurve(lat, n)[k] = inclinationFromAzimuth(lat, 360 k / (n - 1)) exactly; the
   // batched kernels equal the scalar functions exactly.
