@@ -30,6 +30,14 @@ foreach(f catalogue sites steps registry inputs resolve bodies decimal)
   endif()
 endforeach()
 
+# The numerical kernels: every other core/*.cpp. Both builds compile them at -O3, so the bench's
+# wasm/native ratio compares the same C++ at the same level, and with -fno-math-errno: the
+# results are the same (only errno is not set), and g++ takes sqrt as one instruction instead of
+# an instruction, a test and a call (the Lambert batch: 244 -> 223 ns a solution, -O2 -> -O3
+# and -fno-math-errno together, min of 8 alternating runs).
+set(APSIS_KERNEL_SOURCES ${APSIS_CORE_SOURCES})
+list(REMOVE_ITEM APSIS_KERNEL_SOURCES ${APSIS_STRING_SOURCES})
+
 add_library(apsis_core STATIC ${APSIS_CORE_SOURCES})
 target_include_directories(apsis_core PUBLIC core)
 target_link_libraries(apsis_core PUBLIC Eigen3::Eigen)
@@ -48,10 +56,8 @@ if(EMSCRIPTEN)
   # (288.7 -> 266.4 KB, 120.6 -> 111.6 KB gzipped) and its kernels faster (CPU ns per item,
   # bench/wasm_worker.mjs side by side: Kepler E 100 -> 66, coe2rv 348 -> 223, Lambert 796 -> 694).
   target_compile_options(apsis_core PRIVATE -fno-exceptions -flto)
-  # Kernels (every other core/*.cpp) at -O3, strings at -Oz.
-  set(APSIS_KERNEL_SOURCES ${APSIS_CORE_SOURCES})
-  list(REMOVE_ITEM APSIS_KERNEL_SOURCES ${APSIS_STRING_SOURCES})
-  set_source_files_properties(${APSIS_KERNEL_SOURCES} PROPERTIES COMPILE_OPTIONS "-O3")
+  # Kernels at -O3, strings at -Oz.
+  set_source_files_properties(${APSIS_KERNEL_SOURCES} PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
   set_source_files_properties(${APSIS_STRING_SOURCES} wasm/bindings.cpp wasm/wire.cpp PROPERTIES COMPILE_OPTIONS "-Oz")
   target_compile_options(apsis_wire PRIVATE -fno-exceptions -flto)
   set(APSIS_WASM_FLAGS
@@ -70,6 +76,7 @@ if(EMSCRIPTEN)
 else()
   target_compile_options(apsis_core PRIVATE -Wall -Wextra -Wpedantic -O2)
   target_compile_options(apsis_wire PRIVATE -Wall -Wextra -Wpedantic -O2)
+  set_source_files_properties(${APSIS_KERNEL_SOURCES} PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
   enable_testing()
   find_package(GTest REQUIRED)
   file(GLOB APSIS_TEST_SOURCES CONFIGURE_DEPENDS tests/core/*.cpp)

@@ -311,7 +311,7 @@ async function kernelsSections(tmp, results) {
   table('1. wasm against native: batched kernels, ns per item (median [min–max] over rounds)',
     ['kernel', 'native ns', 'wasm ns', 'wasm/native', 'cpu ratio', 'budget', ''], rowsK, [
       `${N_ITEMS.toLocaleString('en')} items per call (sampleOrbit: 10,000 points per call); ${ROUNDS} interleaved rounds native → wasm → poliastro, order rotated each round.`,
-      'native: Google Benchmark (bench/kernels.cpp; the core is g++ -O2, its own flag after Release\'s -O3), wall time; wasm (kernels em++ -O3, link -Oz):',
+      'native: Google Benchmark (bench/kernels.cpp; kernels g++ -O3 -fno-math-errno, as in wasm; the rest of the core -O2), wall time; wasm (kernels em++ -O3 -fno-math-errno, link -Oz):',
       'calc.kernels.* / calc.sampleOrbit under Node, one call per array, wall time,',
       'copies in and out of wasm memory included. "cpu ratio": the same from CPU time (less sensitive to other load on the machine).',
       `wasm and native results: bitwise identical for ${Object.entries(identical).map(([k, v]) => `${k} ${(100 * v).toFixed(1)}%`).join(', ')};`,
