@@ -16,7 +16,16 @@ export function createPlanning(app, panels) {
   const dvp = panels.get('launch.delta_v'), st = panels.get('rocket.staging');
   if (!win || !ic) return null;
   const num = (p, k) => p.fields.get(k)?.read().value;
-  const nearest = (lat, lon) => app.sites().find((s) => Math.abs(s.lat_deg - lat) < 0.25 && Math.abs(((s.lon_deg - lon + 540) % 360) - 180) < 0.25);
+  // The site within 0.25° in latitude and longitude of (lat, lon), the closest one when several
+  // are (Cape Canaveral's and LC-39A's reference points are 0.21° apart).
+  const nearest = (lat, lon) => {
+    let best = null, bestD = Infinity;
+    for (const s of app.sites()) {
+      const dLat = Math.abs(s.lat_deg - lat), dLon = Math.abs(((s.lon_deg - lon + 540) % 360) - 180);
+      if (dLat < 0.25 && dLon < 0.25 && Math.hypot(dLat, dLon) < bestD) { best = s; bestD = Math.hypot(dLat, dLon); }
+    }
+    return best;
+  };
   const failed = (p) => p.error && { error: `${p.spec.title}: ${p.spec.inputs.find((i) => i.key === p.error.input)?.label ?? p.error.input ?? 'inputs'}: ${p.error.message}` };
 
   const track = createGroundTrack(app, () => failed(ic) || (ic.result && (() => {
@@ -30,7 +39,13 @@ export function createPlanning(app, panels) {
 
   // The site picker sets latitude and longitude in the planning panels.
   const siteSel = h('select', { 'aria-label': 'Launch site for the planning panels' });
-  const fillSites = () => siteSel.replaceChildren(h('option', { value: '', text: '— pick a site —' }), ...app.sites().map((s) => h('option', { value: s.id, text: s.name })));
+  // The menu names the site the launch-window panel stands on, whoever set its coordinates (a
+  // preset, a permalink, typing, a flown window), and offers the placeholder elsewhere.
+  const showSite = () => { siteSel.value = winSite()?.id ?? ''; };
+  const fillSites = () => {
+    siteSel.replaceChildren(h('option', { value: '', text: '— pick a site —' }), ...app.sites().map((s) => h('option', { value: s.id, text: s.name })));
+    showSite();
+  };
   fillSites();
   const sitesChanged = app.sitesChanged;
   app.sitesChanged = () => { sitesChanged(); fillSites(); changed(); };
@@ -94,6 +109,7 @@ export function createPlanning(app, panels) {
     const now = [win.result, win.error, ic.result, ic.error, app.sites().length];
     if (now.every((x, i) => x === seen[i])) return;
     seen = now;
+    showSite();
     track.update();
     timeline.update();
   }

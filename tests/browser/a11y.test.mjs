@@ -125,6 +125,35 @@ test('keyboard: a skip link comes first and moves focus to the calculator', asyn
   await p.close();
 });
 
+test('a section reached from the sticky bar starts below it: a desktop, and a phone at 200% text size (the bar wraps; scroll-padding-top is in rem)', async () => {
+  for (const [opts, textPx] of [[{ viewport: { width: 1280, height: 800 } }, 16], [PHONE, 32]]) {
+    const p = await openPage(env, env.url, opts);
+    const { page } = p;
+    await ready(page);
+    // A reader's larger text (WCAG 1.4.4): the root font size, as a browser's text-size setting sets it.
+    await page.evaluate((px) => { document.documentElement.style.fontSize = `${px}px`; }, textPx);
+    await frames(page);
+    const links = await page.locator('nav.toc a').count();
+    assert.ok(links >= 4, `${links} section links`);
+    const navH = await page.locator('nav.toc').evaluate((e) => e.getBoundingClientRect().height);
+    if (textPx > 16) assert.ok(navH > 56, `the bar wraps to more lines (${navH} px)`);
+    const covered = [];
+    for (let k = 0; k < links; k++) {
+      const link = page.locator('nav.toc a').nth(k);
+      await link.click();
+      await frames(page);
+      const r = await link.evaluate((a) => {
+        const heading = document.querySelector(`${a.getAttribute('href')} > h2`);
+        return { name: a.textContent, top: heading.getBoundingClientRect().top, navBottom: a.closest('nav').getBoundingClientRect().bottom, atEnd: Math.ceil(scrollY + innerHeight) >= document.documentElement.scrollHeight };
+      });
+      // The last sections may not scroll that far up: the page ends first.
+      if (r.top < r.navBottom && !r.atEnd) covered.push(`${r.name}: heading at ${r.top.toFixed(0)} px, bar to ${r.navBottom.toFixed(0)} px`);
+    }
+    assert.deepEqual(covered, [], `${opts.viewport.width} px wide, ${textPx} px text`);
+    await p.close();
+  }
+});
+
 test('keyboard: 60 Shift+Tab steps never hide the focused control under the sticky bar', async () => {
   const p = await openPage(env, env.url, { viewport: { width: 1280, height: 800 } });
   const { page } = p;

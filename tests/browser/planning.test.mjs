@@ -125,6 +125,30 @@ test('Cape to 51.6°: two windows, the timeline, the ground track from the site,
   await p.close();
 });
 
+test('the site menu names the site the launch-window panel stands on, whoever set it', async () => {
+  const p = await openPage(env, env.url);
+  const { page, problems } = p;
+  await ready(page);
+  const menu = page.getByLabel('Launch site for the planning panels');
+  const shown = async () => { await frames(page); return menu.inputValue(); };
+  const lat = () => page.locator(sel('launch.window', '[data-input="lat_deg"]')).inputValue();
+  // The menu's pick moves the panel, and stays shown; of two sites 0.21° apart, each is itself.
+  for (const id of ['ksc-lc39a', 'cape-canaveral', 'baikonur']) {
+    await menu.selectOption(id);
+    assert.equal(await shown(), id);
+    near(Number(await lat()), calc.sites().find((s) => s.id === id).lat_deg, 1e-9, `${id} latitude`);
+  }
+  // Coordinates typed into the panel: the placeholder away from every site, the site on one.
+  await fill(page, 'launch.window', 'lat_deg', '10');
+  assert.equal(await shown(), '');
+  const kourou = calc.sites().find((s) => s.id === 'kourou');
+  await fill(page, 'launch.window', 'lat_deg', String(kourou.lat_deg));
+  await fill(page, 'launch.window', 'lon_deg', String(kourou.lon_deg));
+  assert.equal(await shown(), 'kourou');
+  assert.deepEqual(problems, []);
+  await p.close();
+});
+
 test('?embed=plot:groundtrack, plot:window and table:windows show that part alone', async () => {
   for (const [name, q] of [['plot:groundtrack', 'canvas[data-plot="groundtrack"]'], ['plot:window', 'canvas[data-plot="window"]'], ['table:windows', '[data-table="windows"]']]) {
     const p = await openPage(env, `${env.url}?embed=${name}`);
