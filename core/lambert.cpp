@@ -34,8 +34,21 @@ double hyp2f1b(double z) {
   return sum;
 }
 
-// T(x) with y given (Izzo eqs. 18 and 20).
-double tofEquation(double x, double y, double lambda, int M) {
+// acos to 2e-8 rad: formula 4.4.46 of Abramowitz & Stegun (1964), acos x = sqrt(1 - x) times a
+// degree-7 polynomial for 0 <= x <= 1, |error| <= 2e-8, with acos(-x) = pi - acos x. For the
+// residual at the starter only (Solver::start).
+double acosRough(double x) {
+  const double a = std::fabs(x);
+  const double r = std::sqrt(1.0 - a) * (1.5707963050 + a * (-0.2145988016 + a * (0.0889789874 + a * (-0.0501743046 +
+                   a * (0.0308918810 + a * (-0.0170881256 + a * (0.0066700901 - 0.0012624911 * a)))))));
+  return x >= 0.0 ? r : kPi - r;
+}
+
+// T(x) with y given (Izzo eqs. 18 and 20). With roughErr non-null the acos is acosRough's, and
+// *roughErr receives a bound on the error that puts in T: 5 times 2e-8 rad times dT/dpsi =
+// |1 - x^2|^(-3/2) (0 where T takes no acos).
+double tofEquation(double x, double y, double lambda, int M, double* roughErr = nullptr) {
+  if (roughErr) *roughErr = 0.0;
   if (M == 0 && x > std::sqrt(0.6) && x < std::sqrt(1.4)) {
     // Battin's form near the parabola x = 1, where (1 - x^2) in eq. 18 cancels.
     const double eta = y - lambda * x;
@@ -46,12 +59,14 @@ double tofEquation(double x, double y, double lambda, int M) {
   const double omx2 = 1.0 - x * x;
   double psi;
   if (x < 1.0) {
-    psi = std::acos(clampUnit(x * y + lambda * omx2));
+    const double z = clampUnit(x * y + lambda * omx2);
+    psi = roughErr ? acosRough(z) : std::acos(z);
   } else {
     psi = std::asinh((y - x * lambda) * std::sqrt(x * x - 1.0));
   }
   // 1/sqrt|1 - x^2| once; its square (with the sign of 1 - x^2) stands for the second division.
   const double r = 1.0 / std::sqrt(std::fabs(omx2));
+  if (roughErr && x < 1.0) *roughErr = 1e-7 * (r * r * r);
   return ((psi + M * kPi) * r - x + lambda * y) * (omx2 > 0.0 ? r * r : -(r * r));
 }
 
@@ -237,27 +252,34 @@ class Solver {
     return true;
   }
 
-  // The residual at the starter.
+  // The residual at the starter. It only aims the first Householder step, so its acos is the
+  // 2e-8 one (acosRough: in wasm, whose -Oz libc acos is slow, 5% of a solve): the step lands
+  // within that error's reach of the root, the next residual is exact, and no test to stop or to
+  // narrow the bracket rests on a rough residual (step()). The table shows the exact residual.
   void start() {
     if (!(x_ > lo_ && x_ < hi_)) x_ = std::isfinite(hi_) ? 0.5 * (lo_ + hi_) : (x_ <= lo_ ? 0.5 * (lo_ + 1.0) : x_);
     y_ = yOf(x_, lambda_);
-    Tx_ = tofEquation(x_, y_, lambda_, revs_);
+    Tx_ = tofEquation(x_, y_, lambda_, revs_, &roughErr_);
     f_ = Tx_ - T_;
-    if (log_) log_->push_back({x_, f_});
-    done_ = f_ == 0.0;
+    if (log_) log_->push_back({x_, roughErr_ > 0.0 ? tofEquation(x_, y_, lambda_, revs_) - T_ : f_});
+    done_ = f_ == 0.0 && roughErr_ == 0.0;
   }
 
   bool running() const { return !done_ && it_ < kMaxLambertIterations; }
 
   // One Householder step and the residual after it.
   void step() {
-    // Narrow the bracket by the sign of the residual.
-    if ((f_ > 0) != increasing_) lo_ = x_; else hi_ = x_;
+    // Narrow the bracket by the sign of the residual, when a rough one's sign is sure.
+    const double roughErr = roughErr_;
+    roughErr_ = 0.0;
+    if (std::fabs(f_) > roughErr) {
+      if ((f_ > 0) != increasing_) lo_ = x_; else hi_ = x_;
+    }
     double d1, d2, d3;
     tofDerivatives(x_, y_, Tx_, lambda_, d1, d2, d3);
     double next = householderStep(x_, f_, d1, d2, d3);
     // A step below a few ulps: converged (it may round onto the bracket's end).
-    if (std::fabs(next - x_) <= 2.0 * kEps * std::max(1.0, std::fabs(x_))) { done_ = true; return; }
+    if (roughErr == 0.0 && std::fabs(next - x_) <= 2.0 * kEps * std::max(1.0, std::fabs(x_))) { done_ = true; return; }
     const bool bisected = !(next > lo_ && next < hi_);
     if (bisected) next = std::isfinite(hi_) ? 0.5 * (lo_ + hi_) : 2.0 * std::max(x_, 1.0);
     const double step = next - x_;
@@ -270,7 +292,7 @@ class Solver {
     // to rounding (1e-20 of it) and is taken without evaluating T(x) again (the log still
     // records its residual).
     const double scale = std::min({std::max(1.0, std::fabs(x_)), 1.0 + x_, revs_ > 0 ? 1.0 - x_ : INFINITY});
-    if (std::fabs(step) < 1e-5 * scale && !bisected) {
+    if (std::fabs(step) < 1e-5 * scale && !bisected && roughErr == 0.0) {
       if (log_) log_->push_back({x_, tofEquation(x_, y_, lambda_, revs_) - T_});
       done_ = true;
       return;
@@ -279,9 +301,10 @@ class Solver {
     f_ = Tx_ - T_;
     if (log_) log_->push_back({x_, f_});
     const double ulps = 2.0 * kEps * std::max(1.0, std::fabs(x_));
-    if (f_ == 0.0 || std::fabs(step) <= ulps || hi_ - lo_ <= ulps) done_ = true;
-    // Householder is fourth order: a step below 1e-13 leaves x exact to rounding.
-    if (std::fabs(step) < 1e-13 * std::max(1.0, std::fabs(x_))) done_ = true;
+    if (f_ == 0.0 || hi_ - lo_ <= ulps) done_ = true;
+    // Householder is fourth order: a step below 1e-13 leaves x exact to rounding (a step aimed
+    // by a rough residual is only as good as that residual: one more step decides).
+    if (roughErr == 0.0 && (std::fabs(step) <= ulps || std::fabs(step) < 1e-13 * std::max(1.0, std::fabs(x_)))) done_ = true;
   }
 
   // The velocities from the converged x (Izzo sec. 3).
@@ -321,7 +344,7 @@ class Solver {
   bool increasing_ = false, done_ = false;
   double r1n_ = 0, r2n_ = 0, c_ = 0, s_ = 0, inv1_ = 0, inv2_ = 0, sinHalf_ = 0, sqrtR1R2_ = 0;
   double lambda_ = 0, rootMuS_ = 0, T_ = 0, lo_ = -1.0, hi_ = INFINITY;
-  double x_ = 0, y_ = 0, Tx_ = 0, f_ = 0;
+  double x_ = 0, y_ = 0, Tx_ = 0, f_ = 0, roughErr_ = 0;  // roughErr_: f_'s error bound, 0 when exact
   Eigen::Vector3d ir1_, ir2_, it1_, it2_;
 };
 
