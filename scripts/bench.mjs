@@ -229,6 +229,10 @@ const KERNEL_LABEL = {
 const POLI = [['rv2coe', 'rv2coe'], ['coe2rv', 'coe2rv'], ['M_to_E', 'keplerE'], ['M_to_F', 'keplerF'],
   ['izzo', 'lambert'], ['farnocchia', 'propagate'], ['vallado', 'propagate', 'propagate_vallado']];
 const BUDGET_LAMBERT_VS_POLIASTRO = 5;  // native Lambert ns per call, at least 5× below poliastro's numba loop
+const BUDGET_LAMBERT_RATIO = 1.15;  // issue 8: the wasm Lambert kernel within 1.15× of native
+// A budget's figure is the median over the rounds; this says how the rounds themselves fell, so a
+// reader sees when a machine's noise puts the rounds on both sides of it.
+const roundsText = (list, ok) => (list?.length > 1 ? ` (rounds ${num(Math.min(...list))}–${num(Math.max(...list))}, ${list.filter(ok).length} of ${list.length} pass)` : '');
 
 async function kernelsSections(tmp, results) {
   const dataDir = join(tmp, 'data');
@@ -298,7 +302,7 @@ async function kernelsSections(tmp, results) {
     }
     const ratio = stat(ratios), cpuRatio = stat(cpuRatios);
     const pass = Number.isFinite(ratio.median) ? ratio.median <= BUDGET_RATIO : null;
-    kernels[k] = { native_ns: nat, wasm_ns: was, ratio, ratio_cpu: cpuRatio, budget: `<= ${BUDGET_RATIO}x`, pass };
+    kernels[k] = { native_ns: nat, wasm_ns: was, ratio, ratio_rounds: ratios, ratio_cpu: cpuRatio, budget: `<= ${BUDGET_RATIO}x`, pass };
     rowsK.push([KERNEL_LABEL[k], spread(nat), spread(was), spread(ratio), num(cpuRatio.median), `≤ ${BUDGET_RATIO}×`, verdict(pass)]);
   }
   const identical = {};
@@ -372,7 +376,10 @@ async function kernelsSections(tmp, results) {
     for (const [fn, ours, diffKey = ours] of POLI) {
       const py = stat(col(rounds.poliastro, fn)), loop = stat(col(rounds.poliastro, `${fn}_numba_loop`));
       const d = poliastro.diff_vs_ours[diffKey];
-      poliastro.functions[fn] = { python_loop_ns: py, numba_loop_ns: loop, jit_s: jit?.[`${fn}_jit_s`], ours_native_ns: kernels[ours].native_ns, ours_wasm_ns: kernels[ours].wasm_ns, diff: d };
+      // How many times faster native is, round by round (both ran in the same round).
+      const speedups = [];
+      for (let i = 0; i < Math.min(rounds.poliastro.length, rounds.native.length); i++) speedups.push(rounds.poliastro[i][`${fn}_numba_loop`] / rounds.native[i][ours]);
+      poliastro.functions[fn] = { python_loop_ns: py, numba_loop_ns: loop, jit_s: jit?.[`${fn}_jit_s`], ours_native_ns: kernels[ours].native_ns, ours_wasm_ns: kernels[ours].wasm_ns, speedup_rounds: speedups, diff: d };
       rowsP.push([fn, spread(py), spread(loop), num(kernels[ours].native_ns.median), num(kernels[ours].wasm_ns.median), num(jit?.[`${fn}_jit_s`]), num(maxAbs(d)), num(maxRel(d))]);
     }
     results.poliastro = poliastro;
@@ -424,8 +431,11 @@ function pageBudgets(results) {
   add('Kepler F native ≤ 60 ns per item', `${num(med(K.keplerF?.native_ns))} ns`, med(K.keplerF?.native_ns), (v) => v <= 60);
   for (const [fn, ours, want] of [['M_to_E', 'keplerE', 3], ['M_to_F', 'keplerF', 3], ['izzo', 'lambert', BUDGET_LAMBERT_VS_POLIASTRO]]) {
     const x = med(P[fn]?.numba_loop_ns) / med(K[ours]?.native_ns);
-    add(`${ours} native ≥ ${want}× faster than poliastro's ${fn} numba loop`, `${num(x)}×`, x, (v) => v >= want);
+    add(`${ours} native ≥ ${want}× faster than poliastro's ${fn} numba loop`, `${num(x)}×${roundsText(P[fn]?.speedup_rounds, (v) => v >= want)}`, x, (v) => v >= want);
   }
+  // Issue 8's own budget for the Lambert kernel (the line above every kernel's is 1.10×).
+  const lr = K.lambert?.ratio;
+  if (lr) add(`Lambert wasm/native ≤ ${BUDGET_LAMBERT_RATIO}× (issue 8)`, `${num(lr.median)}×${roundsText(K.lambert.ratio_rounds, (v) => v <= BUDGET_LAMBERT_RATIO)}`, lr.median, (v) => v <= BUDGET_LAMBERT_RATIO);
   const b = results.boundary;
   const solveRatio = med(b?.solve_orbit_shape_us) / med(b?.solve_orbit_shape_native_us);
   add('calc.solve from JS ≤ 2× the native solve (orbit.shape)', `${num(solveRatio)}×`, solveRatio, (v) => v <= 2);
@@ -747,7 +757,7 @@ async function main() {
 
   const budgets = [];
   for (const [k, v] of Object.entries(results.kernels?.figures ?? {}))
-    budgets.push({ budget: `batched kernel wasm/native ≤ ${BUDGET_RATIO}×`, figure: `${k}: ${num(v.ratio.median)}×`, pass: v.pass });
+    budgets.push({ budget: `batched kernel wasm/native ≤ ${BUDGET_RATIO}×`, figure: `${k}: ${num(v.ratio.median)}×${roundsText(v.ratio_rounds, (x) => x <= BUDGET_RATIO)}`, pass: v.pass });
   budgets.push(...pageBudgets(results));
   if (results.cli) {
     const cps = results.cli.sizes[100000]?.cases_per_s?.median;
