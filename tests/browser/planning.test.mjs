@@ -132,6 +132,12 @@ test('the site menu names the site the launch-window panel stands on, whoever se
   const menu = page.getByLabel('Launch site for the planning panels');
   const shown = async () => { await frames(page); return menu.inputValue(); };
   const lat = () => page.locator(sel('launch.window', '[data-input="lat_deg"]')).inputValue();
+  const lon = () => page.locator(sel('launch.window', '[data-input="lon_deg"]')).inputValue();
+  // On load the panel stands on the homework's Cape (28.5°, -80.6°): the menu names it, the
+  // closer of the Cape's and LC-39A's reference points (0.10° and 0.11° away).
+  const nearestId = (la, lo) => calc.sites().map((s) => ({ id: s.id, d: Math.hypot(s.lat_deg - la, s.lon_deg - lo) })).sort((a, b) => a.d - b.d)[0].id;
+  assert.equal(nearestId(Number(await lat()), Number(await lon())), 'cape-canaveral');
+  assert.equal(await shown(), 'cape-canaveral');
   // The menu's pick moves the panel, and stays shown; of two sites 0.21° apart, each is itself.
   for (const id of ['ksc-lc39a', 'cape-canaveral', 'baikonur']) {
     await menu.selectOption(id);
