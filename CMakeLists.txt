@@ -37,6 +37,7 @@ endforeach()
 # and -fno-math-errno together, min of 8 alternating runs).
 set(APSIS_KERNEL_SOURCES ${APSIS_CORE_SOURCES})
 list(REMOVE_ITEM APSIS_KERNEL_SOURCES ${APSIS_STRING_SOURCES})
+set_source_files_properties(${APSIS_KERNEL_SOURCES} PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
 
 add_library(apsis_core STATIC ${APSIS_CORE_SOURCES})
 target_include_directories(apsis_core PUBLIC core)
@@ -56,8 +57,7 @@ if(EMSCRIPTEN)
   # (288.7 -> 266.4 KB, 120.6 -> 111.6 KB gzipped) and its kernels faster (CPU ns per item,
   # bench/wasm_worker.mjs side by side: Kepler E 100 -> 66, coe2rv 348 -> 223, Lambert 796 -> 694).
   target_compile_options(apsis_core PRIVATE -fno-exceptions -flto)
-  # Kernels at -O3, strings at -Oz.
-  set_source_files_properties(${APSIS_KERNEL_SOURCES} PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
+  # Strings at -Oz (the kernels are at -O3, above).
   set_source_files_properties(${APSIS_STRING_SOURCES} wasm/bindings.cpp wasm/wire.cpp PROPERTIES COMPILE_OPTIONS "-Oz")
   target_compile_options(apsis_wire PRIVATE -fno-exceptions -flto)
   set(APSIS_WASM_FLAGS
@@ -76,7 +76,6 @@ if(EMSCRIPTEN)
 else()
   target_compile_options(apsis_core PRIVATE -Wall -Wextra -Wpedantic -O2)
   target_compile_options(apsis_wire PRIVATE -Wall -Wextra -Wpedantic -O2)
-  set_source_files_properties(${APSIS_KERNEL_SOURCES} PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
   enable_testing()
   find_package(GTest REQUIRED)
   file(GLOB APSIS_TEST_SOURCES CONFIGURE_DEPENDS tests/core/*.cpp)

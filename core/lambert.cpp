@@ -302,9 +302,10 @@ class Solver {
     if (log_) log_->push_back({x_, f_});
     const double ulps = 2.0 * kEps * std::max(1.0, std::fabs(x_));
     if (f_ == 0.0 || hi_ - lo_ <= ulps) done_ = true;
-    // Householder is fourth order: a step below 1e-13 leaves x exact to rounding (a step aimed
-    // by a rough residual is only as good as that residual: one more step decides).
-    if (roughErr == 0.0 && (std::fabs(step) <= ulps || std::fabs(step) < 1e-13 * std::max(1.0, std::fabs(x_)))) done_ = true;
+    // Householder is fourth order: a step below 1e-13 (a few ulps included) leaves x exact to
+    // rounding (a step aimed by a rough residual is only as good as that residual: one more
+    // step decides).
+    if (roughErr == 0.0 && std::fabs(step) < 1e-13 * std::max(1.0, std::fabs(x_))) done_ = true;
   }
 
   // The velocities from the converged x (Izzo sec. 3).

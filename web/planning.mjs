@@ -22,7 +22,8 @@ export function createPlanning(app, panels) {
     let best = null, bestD = Infinity;
     for (const s of app.sites()) {
       const dLat = Math.abs(s.lat_deg - lat), dLon = Math.abs(((s.lon_deg - lon + 540) % 360) - 180);
-      if (dLat < 0.25 && dLon < 0.25 && Math.hypot(dLat, dLon) < bestD) { best = s; bestD = Math.hypot(dLat, dLon); }
+      const d = Math.hypot(dLat, dLon);
+      if (dLat < 0.25 && dLon < 0.25 && d < bestD) { best = s; bestD = d; }
     }
     return best;
   };
