@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 
 #include <Eigen/Geometry>
@@ -118,7 +120,23 @@ double acosStarter(double x) {
   return x >= 0.0 ? r : kPi - r;
 }
 
-double twoThirds(double q) { return std::exp(std::log(q) * (2.0 / 3.0)); }  // q^(2/3), q > 0
+// q^(2/3) to 1.2e-4 (relative; measured over q in (0, 1]) for the starters, which only have to land in
+// the Householder iteration's basin. A positive double's bits read as an integer are close to
+// 2^52 (log2 q + 1023), so two thirds of their distance from 1.0's bits gives q^(2/3) to about 6%;
+// one step of Halley's method on y^3 = q^2, third order, brings that to 1.2e-4. One division
+// against the log and exp it replaces: 3% of a native solve. Outside [1e-100, 1e100], where q^2
+// would leave the range of doubles, exp and log take over.
+double twoThirds(double q) {
+  if (!(q > 1e-100 && q < 1e100)) return std::exp(std::log(q) * (2.0 / 3.0));
+  constexpr std::int64_t kOne = 0x3FF0000000000000;  // the bits of 1.0
+  std::int64_t bits;
+  std::memcpy(&bits, &q, sizeof bits);
+  bits = kOne + (bits - kOne) / 3 * 2;
+  double y;
+  std::memcpy(&y, &bits, sizeof y);
+  const double q2 = q * q, y3 = y * y * y;
+  return y * (y3 + 2.0 * q2) / (2.0 * y3 + q2);
+}
 
 // Starting x (Izzo eqs. 30-31 with the corrected middle piece; poliastro 0.17's choice between
 // the two multi-revolution starters). Its T0 takes acosStarter: the iteration converges to the
@@ -146,16 +164,19 @@ double lambertTimeOfFlight(double x, double lambda, int revs) {
 
 namespace {
 
-// The solver, in phases (setup, start, step until done, finish) so that the batch can run two
-// solutions side by side: each phase is a chain of square roots, divisions and an acos that
-// waits on the one before, and two independent chains interleaved keep the processor busy
-// while either waits. `full` = false (the batch) leaves out dnu, which only the worked
-// solution needs.
+// The solver, in phases (setup, shape, bracket, start, then step and evaluate until done, and
+// finish) so that the batch can run several solutions side by side (runLanes): each phase is a
+// chain of square roots, divisions and an acos that waits on the one before, and independent
+// chains interleaved keep the processor busy while any one waits. The phases are short (up to
+// about a hundred instructions) so that one lane's phase and the next lane's fit in the
+// processor's reordering window together: with setup and step each in one piece, as before,
+// a batch took 19% longer natively. `full` = false (the batch) leaves out dnu, which only the
+// worked solution needs.
 class Solver {
  public:
   LambertSolution out;
 
-  // The geometry, the non-dimensional time and the branch's bracket; false (out.status set)
+  // The inputs' checks and the geometry as far as the transfer's plane; false (out.status set)
   // when there is no solution to iterate for.
   bool setup(const Eigen::Vector3d& r1, const Eigen::Vector3d& r2, double tof, double mu, int revs, bool prograde,
              bool lowPath, std::vector<LambertIterate>* log, bool full) {
@@ -199,13 +220,25 @@ class Solver {
     // Collinear (dnu = 0 or pi): the plane of the transfer is undefined. 1e-12 rad is far below
     // any transfer a student poses and above the rounding of the cross product.
     if (!(sinAngle > 1e-12)) return fail(LambertStatus::collinear, "r2");
+    ih_ = cr * invcr;
+    sinAngle_ = sinAngle;
+    cosAngle_ = r1.dot(r2) * (inv1_ * inv2_);
+    tof_ = tof;
+    mu_ = mu;
+    prograde_ = prograde;
+    lowPath_ = lowPath;
+    full_ = full;
+    return true;
+  }
 
+  // lambda (Izzo eq. 7), the transfer's directions and the non-dimensional time T.
+  void shape() {
+    const double sinAngle = sinAngle_, cosAngle = cosAngle_;
+    const Eigen::Vector3d& ih = ih_;
     s_ = 0.5 * (r1n_ + r2n_ + c_);
-    const Eigen::Vector3d ih = cr * invcr;
     // The half angle's cosine and sine from cos and sin of the angle in (0, pi), each by the
     // half-angle formula on the side where 1 +- cos does not cancel and the other from
     // sin = 2 sin(angle/2) cos(angle/2): both to a few ulps, without atan2, cos and sin.
-    const double cosAngle = r1.dot(r2) * (inv1_ * inv2_);
     double cosHalf;
     if (cosAngle >= 0.0) {
       cosHalf = std::sqrt(0.5 * (1.0 + cosAngle));
@@ -226,15 +259,22 @@ class Solver {
       it1_ = ih.cross(ir1_);
       it2_ = ih.cross(ir2_);
     }
-    if (!prograde) { lambda = -lambda; it1_ = -it1_; it2_ = -it2_; }
-    if (full) {
+    if (!prograde_) { lambda = -lambda; it1_ = -it1_; it2_ = -it2_; }
+    if (full_) {
       const double angle = std::atan2(sinAngle, cosAngle);  // (0, pi)
       out.dnu = lambda >= 0.0 ? angle : kTwoPi - angle;
     }
     lambda_ = out.lambda = lambda;
-    rootMuS_ = std::sqrt(2.0 * mu / (s_ * s_ * s_));  // T per second of flight
-    T_ = out.T = rootMuS_ * tof;
+    rootMuS_ = std::sqrt(2.0 * mu_ / (s_ * s_ * s_));  // T per second of flight
+    T_ = out.T = rootMuS_ * tof_;
+  }
 
+  // For revs >= 1, whether T reaches T_min and the branch's bracket; then the starter. False
+  // (out.status set) when the transfer is too short for revs revolutions.
+  bool bracket() {
+    const double lambda = lambda_;
+    const int revs = revs_;
+    const bool lowPath = lowPath_;
     // Feasibility of revs revolutions: T must reach T_min(M) (poliastro 0.17's M_max logic).
     if (revs > 0) {
       const double xm = xAtTmin(lambda, revs);
@@ -266,9 +306,11 @@ class Solver {
   }
 
   bool running() const { return !done_ && it_ < kMaxLambertIterations; }
+  bool evaluating() const { return evaluating_; }
 
-  // One Householder step and the residual after it.
+  // One Householder step; evaluating() when the residual at the new x is wanted (evaluate()).
   void step() {
+    evaluating_ = false;
     // Narrow the bracket by the sign of the residual, when a rough one's sign is sure.
     const double roughErr = roughErr_;
     roughErr_ = 0.0;
@@ -297,6 +339,15 @@ class Solver {
       done_ = true;
       return;
     }
+    step_ = step;
+    stepRoughErr_ = roughErr;
+    evaluating_ = true;
+  }
+
+  // The residual after a step, and the tests to stop on it.
+  void evaluate() {
+    evaluating_ = false;
+    const double step = step_, roughErr = stepRoughErr_;
     Tx_ = tofEquation(x_, y_, lambda_, revs_);
     f_ = Tx_ - T_;
     if (log_) log_->push_back({x_, f_});
@@ -342,20 +393,39 @@ class Solver {
 
   std::vector<LambertIterate>* log_ = nullptr;
   int revs_ = 0, it_ = 0;
-  bool increasing_ = false, done_ = false;
+  bool increasing_ = false, done_ = false, evaluating_ = false, prograde_ = true, lowPath_ = true, full_ = false;
   double r1n_ = 0, r2n_ = 0, c_ = 0, s_ = 0, inv1_ = 0, inv2_ = 0, sinHalf_ = 0, sqrtR1R2_ = 0;
   double lambda_ = 0, rootMuS_ = 0, T_ = 0, lo_ = -1.0, hi_ = INFINITY;
   double x_ = 0, y_ = 0, Tx_ = 0, f_ = 0, roughErr_ = 0;  // roughErr_: f_'s error bound, 0 when exact
-  Eigen::Vector3d ir1_, ir2_, it1_, it2_;
+  double step_ = 0, stepRoughErr_ = 0;                      // the last step, and roughErr_ before it
+  double sinAngle_ = 0, cosAngle_ = 0, tof_ = 0, mu_ = 0;
+  Eigen::Vector3d ih_ = Eigen::Vector3d::Zero(), ir1_ = Eigen::Vector3d::Zero(), ir2_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d it1_ = Eigen::Vector3d::Zero(), it2_ = Eigen::Vector3d::Zero();
 };
+
+// The phases after setup, for N solvers side by side (ok[l]: S[l]'s setup succeeded), each phase
+// for every lane before the next phase: the same arithmetic in every lane as with N = 1, so a
+// batch's rows equal lambert()'s bit for bit.
+void runLanes(Solver* S, bool* ok, std::size_t N) {
+  for (std::size_t l = 0; l < N; ++l) if (ok[l]) S[l].shape();
+  for (std::size_t l = 0; l < N; ++l) if (ok[l]) ok[l] = S[l].bracket();
+  for (std::size_t l = 0; l < N; ++l) if (ok[l]) S[l].start();
+  for (;;) {
+    bool any = false;
+    for (std::size_t l = 0; l < N; ++l) {
+      if (ok[l] && S[l].running()) { S[l].step(); any = true; }
+    }
+    if (!any) break;
+    for (std::size_t l = 0; l < N; ++l) if (ok[l] && S[l].evaluating()) S[l].evaluate();
+  }
+  for (std::size_t l = 0; l < N; ++l) if (ok[l]) S[l].finish();
+}
 
 LambertSolution solve(const Eigen::Vector3d& r1, const Eigen::Vector3d& r2, double tof, double mu, int revs,
                       bool prograde, bool lowPath, std::vector<LambertIterate>* log, bool full) {
   Solver S;
-  if (!S.setup(r1, r2, tof, mu, revs, prograde, lowPath, log, full)) return S.out;
-  S.start();
-  while (S.running()) S.step();
-  S.finish();
+  bool ok = S.setup(r1, r2, tof, mu, revs, prograde, lowPath, log, full);
+  runLanes(&S, &ok, 1);
   return S.out;
 }
 
@@ -381,29 +451,19 @@ std::size_t lambertBatch(const double* r1s, const double* r2s, const double* tof
     }
     if (status) status[k] = static_cast<int>(L.status);
   };
-  // kLanes solutions at a time, phase by phase (Solver): the same arithmetic as one at a time,
-  // so the rows equal lambert()'s bit for bit. Two lanes measured best on the bench's 20,000
-  // geometries (ns per solution, g++ -O2: 1 lane 267, 2 lanes 205, 3 lanes 214; in wasm under
-  // Node 2 lanes take 7-11% less than 1).
-  constexpr std::size_t kLanes = 2;
+  // kLanes solutions at a time, phase by phase (runLanes). Three lanes measured best on the
+  // bench's 20,000 geometries (ns per solution, g++ -O3 -fno-math-errno, min of 10 alternating
+  // runs: 1 lane 285, 2 lanes 183, 3 lanes 172, 4 lanes 174; in wasm under Node 2 and 3 lanes
+  // are within 1% of each other).
+  constexpr std::size_t kLanes = 3;
   std::size_t k = 0;
   Solver S[kLanes];
   for (; k + kLanes <= n; k += kLanes) {
     bool ok[kLanes];
     for (std::size_t l = 0; l < kLanes; ++l)
       ok[l] = S[l].setup(vec(r1s + 3 * (k + l)), vec(r2s + 3 * (k + l)), tofs[k + l], mu, revs, prograde, lowPath, nullptr, false);
-    for (std::size_t l = 0; l < kLanes; ++l) if (ok[l]) S[l].start();
-    for (;;) {
-      bool any = false;
-      for (std::size_t l = 0; l < kLanes; ++l) {
-        if (ok[l] && S[l].running()) { S[l].step(); any = true; }
-      }
-      if (!any) break;
-    }
-    for (std::size_t l = 0; l < kLanes; ++l) {
-      if (ok[l]) S[l].finish();
-      store(k + l, S[l].out);
-    }
+    runLanes(S, ok, kLanes);
+    for (std::size_t l = 0; l < kLanes; ++l) store(k + l, S[l].out);
   }
   for (; k < n; ++k) store(k, solve(vec(r1s + 3 * k), vec(r2s + 3 * k), tofs[k], mu, revs, prograde, lowPath, nullptr, false));
   return failures;

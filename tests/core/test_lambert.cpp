@@ -227,7 +227,7 @@ TEST(Lambert, BatchEqualsSingleCalls) {
   for (const Case c : {Case{0, true, 40000}, Case{1, true, 250000}, Case{1, false, 250000}, Case{2, false, 400000}}) {
     SCOPED_TRACE(testing::Message() << "revs " << c.revs << (c.lowPath ? " low" : " high") << " path");
     Rng rng(802 + c.revs);
-    const std::size_t n = 41;  // odd: the batch solves two rows at a time and the last one alone
+    const std::size_t n = 41;  // the batch solves three rows at a time and the last two alone
     std::vector<double> r1s(3 * n), r2s(3 * n), tofs(n), out(6 * n);
     std::vector<int> status(n);
     for (std::size_t k = 0; k < n; ++k) {
