@@ -170,15 +170,17 @@ namespace {
 // chains interleaved keep the processor busy while any one waits. The phases are short (up to
 // about a hundred instructions) so that one lane's phase and the next lane's fit in the
 // processor's reordering window together: with setup and step each in one piece, as before,
-// a batch took 19% longer natively. `full` = false (the batch) leaves out dnu, which only the
-// worked solution needs.
+// a batch took 19% longer natively. The phases are always inlined (into runLanes, and setup
+// into its two callers): clang, which builds the wasm, otherwise keeps each one a call, 2-3% of
+// a wasm batch (g++ inlines them anyway). `full` = false (the batch) leaves out dnu, which only
+// the worked solution needs.
 class Solver {
  public:
   LambertSolution out;
 
   // The inputs' checks and the geometry as far as the transfer's plane; false (out.status set)
   // when there is no solution to iterate for.
-  bool setup(const Eigen::Vector3d& r1, const Eigen::Vector3d& r2, double tof, double mu, int revs, bool prograde,
+  [[gnu::always_inline]] bool setup(const Eigen::Vector3d& r1, const Eigen::Vector3d& r2, double tof, double mu, int revs, bool prograde,
              bool lowPath, std::vector<LambertIterate>* log, bool full) {
     // Every solve starts from the same state, so one Solver serves a whole batch: the fields
     // below are the ones read before this solve writes them (on a failure, status and input
@@ -232,7 +234,7 @@ class Solver {
   }
 
   // lambda (Izzo eq. 7), the transfer's directions and the non-dimensional time T.
-  void shape() {
+  [[gnu::always_inline]] void shape() {
     const double sinAngle = sinAngle_, cosAngle = cosAngle_;
     const Eigen::Vector3d& ih = ih_;
     s_ = 0.5 * (r1n_ + r2n_ + c_);
@@ -271,7 +273,7 @@ class Solver {
 
   // For revs >= 1, whether T reaches T_min and the branch's bracket; then the starter. False
   // (out.status set) when the transfer is too short for revs revolutions.
-  bool bracket() {
+  [[gnu::always_inline]] bool bracket() {
     const double lambda = lambda_;
     const int revs = revs_;
     const bool lowPath = lowPath_;
@@ -296,7 +298,7 @@ class Solver {
   // 2e-8 one (acosRough: in wasm, whose -Oz libc acos is slow, 5% of a solve): the step lands
   // within that error's reach of the root, the next residual is exact, and no test to stop or to
   // narrow the bracket rests on a rough residual (step()). The table shows the exact residual.
-  void start() {
+  [[gnu::always_inline]] void start() {
     if (!(x_ > lo_ && x_ < hi_)) x_ = std::isfinite(hi_) ? 0.5 * (lo_ + hi_) : (x_ <= lo_ ? 0.5 * (lo_ + 1.0) : x_);
     y_ = yOf(x_, lambda_);
     Tx_ = tofEquation(x_, y_, lambda_, revs_, &roughErr_);
@@ -309,7 +311,7 @@ class Solver {
   bool evaluating() const { return evaluating_; }
 
   // One Householder step; evaluating() when the residual at the new x is wanted (evaluate()).
-  void step() {
+  [[gnu::always_inline]] void step() {
     evaluating_ = false;
     // Narrow the bracket by the sign of the residual, when a rough one's sign is sure.
     const double roughErr = roughErr_;
@@ -345,7 +347,7 @@ class Solver {
   }
 
   // The residual after a step, and the tests to stop on it.
-  void evaluate() {
+  [[gnu::always_inline]] void evaluate() {
     evaluating_ = false;
     const double step = step_, roughErr = stepRoughErr_;
     Tx_ = tofEquation(x_, y_, lambda_, revs_);
@@ -360,7 +362,7 @@ class Solver {
   }
 
   // The velocities from the converged x (Izzo sec. 3).
-  void finish() {
+  [[gnu::always_inline]] void finish() {
     out.iterations = it_;
     if (!done_) { fail(LambertStatus::notConverged, "tof"); return; }
     const double x = x_, y = y_, lambda = lambda_;
