@@ -112,3 +112,24 @@ test('on a desktop the sites table fits and shows no scroll cue', async () => {
   assert.deepEqual(small, [], `${small.length} targets under 24 × 24 px`);
   await p.close();
 });
+
+test('on a phone a results table of short numbers fits, each unit menu whole beside its Copy button', async () => {
+  // A results table's menus are as wide as the chosen unit (web/style.css, field-sizing): as wide
+  // as their longest unit ("Julian years"), these two tables scrolled sideways and the sticky
+  // Copy column hid the menus' arrows.
+  const p = await openPage(env, env.url, PHONE);
+  const { page } = p;
+  await ready(page);
+  for (const problem of ['orbit.shape', 'transfer.hohmann']) {
+    const got = await page.locator(`[data-problem="${problem}"] .results`).evaluate((box) => {
+      const rows = [...box.querySelectorAll('table.outputs tbody tr')].filter((tr) => tr.querySelector('select.unit'));
+      const hidden = rows.filter((tr) => tr.querySelector('select.unit').getBoundingClientRect().right > tr.querySelector('td.noprint').getBoundingClientRect().left + 0.5);
+      return { over: box.scrollWidth - box.clientWidth, menus: rows.length, hidden: hidden.map((tr) => tr.cells[0].textContent) };
+    });
+    assert.equal(got.over, 0, `${problem}: the results table is ${got.over} px wider than the phone`);
+    assert.ok(got.menus >= 5, `${problem}: ${got.menus} unit menus`);
+    assert.deepEqual(got.hidden, [], `${problem}: unit menus under the Copy column`);
+  }
+  assert.deepEqual(p.problems, []);
+  await p.close();
+});
