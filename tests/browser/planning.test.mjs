@@ -151,6 +151,16 @@ test('the site menu names the site the launch-window panel stands on, whoever se
   await fill(page, 'launch.window', 'lat_deg', String(kourou.lat_deg));
   await fill(page, 'launch.window', 'lon_deg', String(kourou.lon_deg));
   assert.equal(await shown(), 'kourou');
+  // On a desktop the menu shows the chosen site's whole name (web/style.css: as wide as the
+  // chosen entry; it was cut at 16em).
+  await menu.selectOption('ksc-lc39a');
+  const fit = await menu.evaluate((m) => {
+    const c = document.createElement('canvas').getContext('2d');
+    const cs = getComputedStyle(m);
+    c.font = `${cs.fontSize} ${cs.fontFamily}`;
+    return { name: m.selectedOptions[0].textContent, need: c.measureText(m.selectedOptions[0].textContent).width, have: m.clientWidth - parseFloat(cs.paddingLeft) - parseFloat(cs.paddingRight) - 16 };
+  });
+  assert.ok(fit.have >= fit.need, `"${fit.name}" needs ${fit.need} px, the menu has ${fit.have}`);
   assert.deepEqual(problems, []);
   await p.close();
 });
