@@ -3,7 +3,7 @@
 // Zoom (wheel, pinch, buttons, + and -), pan (drag, arrow keys), fit; hover readout via solve.
 import { h, replaceKids, selectOf, newId } from './dom.mjs';
 import { formatNumber, readNumber } from './format.mjs';
-import { createPlot, drawAxes, label, labelPlacer, toolbar, tone, isDark, COLORS, INK, MUTED } from './plot.mjs';
+import { createPlot, drawAxes, label, labelPlacer, toolbar, tone, isDark, centralBody, COLORS, INK, MUTED } from './plot.mjs';
 
 const MARGIN = { l: 62, r: 10, t: 10, b: 24 };
 const SAMPLES = 721;
@@ -105,7 +105,7 @@ export function createOrbitPlot(app) {
     const [wx0, wy0] = toWorld(box.x, box.y + box.h);
     const [wx1, wy1] = toWorld(box.x + box.w, box.y);
     drawAxes(ctx, { w, h: ht, box, x0: wx0 / f, x1: wx1 / f, y0: wy0 / f, y1: wy1 / f,
-      sx: (v) => toScreen(v * f, 0)[0], sy: (v) => toScreen(0, v * f)[1], xUnit: unit.label, yUnit: `y, ${unit.label}` });
+      sx: (v) => toScreen(v * f, 0)[0], sy: (v) => toScreen(0, v * f)[1], xUnit: `x, ${unit.label}`, yUnit: `y, ${unit.label}` });
     ctx.save();
     ctx.beginPath();
     ctx.rect(box.x, box.y, box.w, box.h);
@@ -113,10 +113,7 @@ export function createOrbitPlot(app) {
     // Central body, to scale (at least a dot).
     const R = bodyRadius();
     const [fx, fy] = toScreen(0, 0);
-    ctx.fillStyle = tone(body === 'sun' ? '#f59e0b' : '#3b82f6');
-    ctx.beginPath();
-    ctx.arc(fx, fy, Math.max(3, R * view.s), 0, 2 * Math.PI);
-    ctx.fill();
+    centralBody(ctx, fx, fy, R * view.s, body === 'sun');
     if (!pathCache) {
       pathCache = data.map((d) => {
         const p = new Path2D();

@@ -153,6 +153,19 @@ function stepTicks(lo, hi, step) {
   return { step, values };
 }
 
+/** The central body, to scale (at least a dot of 3 px), at (x, y) with radius r in CSS px: the
+ *  Sun amber, any other body blue. A disc is pale (40% opaque) so that an orbit hugging it, a low
+ *  orbit around the Earth drawn in the first orbit colour, shows against it; a dot is solid. */
+export function centralBody(ctx, x, y, r, sun) {
+  ctx.save();
+  ctx.globalAlpha = r > 6 ? 0.4 : 1;
+  ctx.fillStyle = tone(sun ? '#f59e0b' : '#3b82f6');
+  ctx.beginPath();
+  ctx.arc(x, y, Math.max(3, r), 0, 2 * Math.PI);
+  ctx.fill();
+  ctx.restore();
+}
+
 /** An arrow from (x0, y0) to (x1, y1) in CSS px. */
 export function arrow(ctx, x0, y0, x1, y1, color, width = 2) {
   const a = Math.atan2(y1 - y0, x1 - x0);

@@ -6,7 +6,7 @@
 import { h, selectOf } from './dom.mjs';
 import { formatNumber } from './format.mjs';
 import { inWords } from './form.mjs';
-import { createPlot, drawAxes, arrow, label, toolbar, tone, COLORS, INK, MUTED } from './plot.mjs';
+import { createPlot, drawAxes, arrow, label, toolbar, tone, centralBody, COLORS, INK, MUTED } from './plot.mjs';
 
 const KINDS = [['transfer.hohmann', 'Hohmann transfer'], ['transfer.bielliptic', 'Bi-elliptic transfer'], ['orbit.lambert', 'Lambert arc'], ['orbit.propagate', 'Propagated arc']];
 const N = 361;   // odd: sample 180 is the apoapsis (calc.sampleOrbit steps E evenly from 0 to 2π)
@@ -141,11 +141,10 @@ export function createTransferPlot(app) {
     const cx = (x0 + x1) / 2, cy = (y0 + y1) / 2;
     view = { s, cx, cy, box };
     const X = (x) => box.x + box.w / 2 + (x - cx) * s, Y = (y) => box.y + box.h / 2 - (y - cy) * s;
-    drawAxes(ctx, { w, h: ht, box, x0: cx - box.w / 2 / s, x1: cx + box.w / 2 / s, y0: cy - box.h / 2 / s, y1: cy + box.h / 2 / s, sx: X, sy: Y, xUnit: 'km', yUnit: 'y, km' });
+    drawAxes(ctx, { w, h: ht, box, x0: cx - box.w / 2 / s, x1: cx + box.w / 2 / s, y0: cy - box.h / 2 / s, y1: cy + box.h / 2 / s, sx: X, sy: Y, xUnit: 'x, km', yUnit: 'y, km' });
     ctx.save();
     ctx.beginPath(); ctx.rect(box.x, box.y, box.w, box.h); ctx.clip();
-    ctx.fillStyle = tone(scene.body === 'Sun' ? '#f59e0b' : '#3b82f6');
-    ctx.beginPath(); ctx.arc(X(0), Y(0), Math.max(3, scene.R * s), 0, 2 * Math.PI); ctx.fill();
+    centralBody(ctx, X(0), Y(0), scene.R * s, scene.body === 'Sun');
     for (const k of scene.curves) {
       ctx.strokeStyle = tone(k.color);
       ctx.lineWidth = 2;
