@@ -197,7 +197,15 @@ void Request::step(const char* title, const char* formula, std::string substitut
                    const char* unit, const char* output) {
   if (failed_) return;
   if (output != nullptr) out(output, value);
-  sol_.steps.push_back({title, formula, std::move(substituted), value + 0.0, unit, output ? output : ""});
+  sol_.steps.push_back({title, formula, std::move(substituted), value + 0.0, unit, output ? output : "", {}, {}});
+}
+
+void Request::table(std::initializer_list<const char*> columns, std::vector<double> cells) {
+  if (failed_ || sol_.steps.empty()) return;
+  Step& st = sol_.steps.back();
+  st.columns.assign(columns.begin(), columns.end());
+  for (double& c : cells) c += 0.0;  // no -0 in the text
+  st.cells = std::move(cells);
 }
 
 Solution Request::finish() {

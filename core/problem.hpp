@@ -161,6 +161,8 @@ class Request {
   // A worked step; with an output key, the value is also that output.
   void step(const char* title, const char* formula, std::string substituted, double value,
             const char* unit, const char* output = nullptr);
+  // A table for the last step (an iteration: one row per iterate), cells row by row.
+  void table(std::initializer_list<const char*> columns, std::vector<double> cells);
   void warn(std::string text) { sol_.warnings.push_back(std::move(text)); }
   void info(const char* key, const char* value) { sol_.info.emplace_back(key, value); }
   Solution finish();

@@ -36,6 +36,10 @@ struct Step {
   double value = 0.0;       // the result
   std::string unit;
   std::string output;       // the output key this step produces, or empty
+  // An iteration's table (Request::table): column heads, TeX-like, and the cells row by row;
+  // empty for a step without one.
+  std::vector<std::string> columns;
+  std::vector<double> cells;
 };
 
 struct ConstantsUsed {

@@ -70,6 +70,14 @@ export interface Step {
   unit: string;
   /** The output key this step produces, when it produces one. */
   output?: string;
+  /** An iteration's table (the universal anomaly, Lambert's x): the column
+   *  heads, TeX-like, and one row of numbers per iterate. */
+  table?: StepTable;
+}
+
+export interface StepTable {
+  columns: string[];
+  rows: number[][];
 }
 
 export interface ConstantsUsed {

@@ -13,7 +13,7 @@
 // cannot be read or is not JSON, 1 for a usage error.
 import { readFileSync } from 'node:fs';
 import { createApsis } from './apsis.mjs';
-import { formatNumber } from '../web/format.mjs';
+import { formatNumber, iterationCell } from '../web/format.mjs';
 import { texToText } from '../web/tex.mjs';
 
 export { texToText };
@@ -65,6 +65,14 @@ export function substitutionLine(substituted) {
   return /^=/.test(text) || text.includes(' = ') ? text : `= ${text}`;
 }
 
+/** An iteration's table (a step's `table`) as aligned text lines: the heads, then a row per
+ *  iterate, its cells as the page writes them (web/format.mjs iterationCell). */
+export function tableLines({ columns, rows }) {
+  const cells = [columns.map((c) => texToText(c)), ...rows.map((r) => r.map((v, j) => iterationCell(v, j)))];
+  const widths = columns.map((_, j) => Math.max(...cells.map((r) => r[j].length)));
+  return cells.map((r) => r.map((c, j) => c.padStart(widths[j])).join('   ').trimEnd());
+}
+
 function show(calc, cases) {
   const schema = new Map(calc.problems().map((p) => [p.id, p]));
   const lines = [];
@@ -81,6 +89,7 @@ function show(calc, cases) {
     r.steps.forEach((s, k) => {
       lines.push(`${String(k + 1).padStart(3)}. ${s.title}`);
       lines.push(`      ${texToText(s.formula)}`);
+      if (s.table) for (const l of tableLines(s.table)) lines.push(`      ${l}`);
       lines.push(`      ${substitutionLine(s.substituted)}`);
       lines.push(`      = ${fmt(s.value)}${s.unit ? ' ' + s.unit : ''}${s.output ? `   [${s.output}]` : ''}`);
     });

@@ -32,7 +32,10 @@ function fromWire(r, numbers) {
   if (!r.ok) return r;
   const outputs = r.outputs;
   for (const k of Object.keys(outputs)) outputs[k] = numbers[outputs[k]];
-  for (const s of r.steps) s.value = numbers[s.value];
+  for (const s of r.steps) {
+    s.value = numbers[s.value];
+    if (s.table) s.table.rows = s.table.rows.map((row) => row.map((i) => numbers[i]));
+  }
   const c = r.constants;
   for (const k of ['mu_km3s2', 'radius_km', 'site_radius_km', 'omega_rads']) if (k in c) c[k] = numbers[c[k]];
   return r;

@@ -221,6 +221,16 @@ struct Writer {
     }
   }
   void boolean(std::string_view k, bool v) { key(k); s += v ? "true" : "false"; }
+  // A number as an array item.
+  void numItem(double v) {
+    item();
+    if (sink != nullptr) {
+      s += std::to_string(sink->size());
+      sink->push_back(v);
+    } else {
+      s += jsonNumber(v);
+    }
+  }
 };
 
 void writeInputValue(Writer& w, const InputValue& v) {
@@ -327,6 +337,26 @@ std::string solutionToWire(const Solution& sol, std::vector<double>* numbers) {
     w.num("value", st.value);
     w.str("unit", st.unit);
     if (!st.output.empty()) w.str("output", st.output);
+    if (!st.columns.empty()) {
+      // "table": {"columns": [...], "rows": [[...], ...]}
+      w.key("table");
+      w.open('{');
+      w.key("columns");
+      w.open('[');
+      for (const auto& c : st.columns) { w.item(); w.raw(jsonString(c)); }
+      w.close(']');
+      w.key("rows");
+      w.open('[');
+      const std::size_t nc = st.columns.size();
+      for (std::size_t r = 0; r + nc <= st.cells.size(); r += nc) {
+        w.item();
+        w.open('[');
+        for (std::size_t c = 0; c < nc; ++c) w.numItem(st.cells[r + c]);
+        w.close(']');
+      }
+      w.close(']');
+      w.close('}');
+    }
     w.close('}');
   }
   w.close(']');

@@ -2,7 +2,7 @@
 // output table with copy buttons, the core's warnings and the worked solution. Every number
 // shown comes from calc.solve; the page only converts units with calc.units() factors.
 import { h, replaceKids, selectOf, newId, copyText, flash } from './dom.mjs';
-import { formatNumber, fullPrecision, parseNumber, prettyUnit, shorten } from './format.mjs';
+import { formatNumber, fullPrecision, iterationCell, parseNumber, prettyUnit, shorten } from './format.mjs';
 import { mathElement } from './tex.mjs';
 
 /** Inputs every problem takes, shown folded under "Constants and overrides". */
@@ -496,6 +496,16 @@ function createOutputRow(ctx, out, rerender) {
   };
 }
 
+/** An iteration's table in a step (core/problem.hpp, Request::table): the column heads as
+ *  formulas, the cells as web/format.mjs iterationCell writes them. */
+function iterationTable({ columns, rows }) {
+  const head = (c) => h('th', { scope: 'col' }, mathElement(document, c) ?? c);
+  return h('div', { class: 'substituted iterations' },
+    h('table', {},
+      h('thead', {}, h('tr', {}, ...columns.map(head))),
+      h('tbody', {}, ...rows.map((r) => h('tr', {}, ...r.map((v, j) => h('td', { class: 'num', text: iterationCell(v, j) })))))));
+}
+
 function stepItem(step, spec, row) {
   const out = spec.outputs.find((o) => o.key === step.output);
   // The value in the unit chosen for its output (the substituted numbers stay in the core's).
@@ -509,7 +519,9 @@ function stepItem(step, spec, row) {
   return h('li', { class: 'step' },
     h('h4', { text: step.title }),
     math(step.formula, 'formula'),
-    // The substitution continues the formula: "= …" unless it states its own left side.
+    // An iteration's table, then where it ends. The substitution continues the formula: "= …"
+    // unless it states its own left side.
+    step.table ? iterationTable(step.table) : null,
     math(step.substituted && !step.substituted.includes('=') ? `= ${step.substituted}` : step.substituted, 'substituted'),
     h('p', { class: 'answer' }, h('span', { class: 'boxed' }, `${step.title.replace(/\s*\(.*\)$/, '')} = `,
       h('strong', { text: alt ? formatNumber(alt.v, { sig: 6 }) : num }), alt ? ` ${alt.label}` : u),

@@ -23,6 +23,12 @@ export function formatNumber(x, { digits, sig = 6, minDecimals = 0, trim = false
   return /^-0\.?0*$/.test(s) ? s.slice(1) : s;
 }
 
+/** A cell of an iteration's table (a worked step's `table`): column 0 counts the iterates, column
+ *  1 holds the iterate to ten figures, and the residual column needs only four to show it fall. */
+export function iterationCell(v, column) {
+  return column === 0 ? String(v) : formatNumber(v, { sig: column === 1 ? 10 : 4, trim: true });
+}
+
 /** Shortest text that reads back as exactly x (what a copy button puts on the clipboard). */
 export function fullPrecision(x) {
   return Number.isFinite(x) ? String(x) : '';

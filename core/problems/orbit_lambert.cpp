@@ -3,6 +3,7 @@
 // transfer orbit's elements (core/elements.hpp; Vallado 2013 Algorithm 9).
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include <Eigen/Geometry>
 
@@ -97,11 +98,13 @@ void solve(Request& q) {
          tex(L.lambda >= 0 ? "\\sqrt{1 - \\frac{#}{#}}" : "-\\sqrt{1 - \\frac{#}{#}}", {chord, s}), L.lambda, "");
   q.step("Non-dimensional time", "T = \\sqrt{\\frac{2\\mu}{s^3}}\\, t", tex("\\sqrt{\\frac{2 \\times #}{#^3}} \\times #", {mu, s, tof}), L.T, "");
   if (revs > 0) q.out("tof_min_s", L.tofMin);
-  // The iteration table: the starter, then each Householder iterate with its residual T(x) - T.
-  for (std::size_t k = 0; k < log.size(); ++k)
-    q.step(k == 0 ? say("Izzo's x, starting value (residual #)", {log[k].residual}).c_str()
-                  : say("Izzo's x, Householder iterate # (residual #)", {double(k), log[k].residual}).c_str(),
-           "T(x) - T = 0", tex("#", {log[k].x}), log[k].x, "");
+  // The iteration as a table: Izzo's starter (eqs. 30-31), then each Householder iterate, each
+  // with its residual T(x) - T.
+  std::vector<double> cells;
+  for (std::size_t k = 0; k < log.size(); ++k) cells.insert(cells.end(), {double(k), log[k].x, log[k].residual});
+  q.step("Izzo's x by Householder's iteration (Izzo 2015, sec. 2.4)",
+         "f(x) = T(x) - T = 0,\\quad x_{k+1} = x_k - f \\frac{f'^2 - f f''/2}{f' (f'^2 - f f'') + f''' f^2/6}", tex("#", {L.x}), L.x, "");
+  q.table({"k", "x_k", "T(x_k) - T"}, std::move(cells));
   const char* v1Keys[] = {"v1x_kms", "v1y_kms", "v1z_kms"};
   const char* v2Keys[] = {"v2x_kms", "v2y_kms", "v2z_kms"};
   for (int j = 0; j < 3; ++j) {

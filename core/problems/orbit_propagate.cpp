@@ -3,6 +3,7 @@
 // Algorithm 8).
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include <Eigen/Geometry>
 
@@ -92,13 +93,23 @@ void solve(Request& q) {
     q.step("Time less whole periods", "\\Delta t' = \\Delta t - N T,\\; T = 2\\pi \\sqrt{\\frac{a^3}{\\mu}}", tex("# - # \\times #", {dt, p.revolutions, T}),
            p.dtReduced, "s");
   }
-  // The iteration table: the starting value, then each iterate with its residual.
-  for (std::size_t k = 0; k < log.size(); ++k)
-    q.step(k == 0 ? say("Universal anomaly, starting value (residual # km^1.5)", {log[k].residual}).c_str()
-                  : say("Universal anomaly, iterate # (residual # km^1.5)", {double(k), log[k].residual}).c_str(),
-           k == 0 ? "\\chi_0 \\approx \\sqrt{\\mu}\\,\\Delta t'\\,\\alpha"
-                  : "F(\\chi) = \\frac{\\mathbf{r}_0 \\cdot \\mathbf{v}_0}{\\sqrt{\\mu}} \\chi^2 C + (1 - \\alpha r_0) \\chi^3 S + r_0 \\chi - \\sqrt{\\mu}\\,\\Delta t' = 0",
-           tex("#", {log[k].chi}), log[k].chi, "km^0.5");
+  // The starting value (Vallado 2013, Algorithm 8, as core/propagate.cpp takes it), then the
+  // iteration as a table: each iterate with its residual.
+  if (!log.empty()) {
+    const double ar0 = p.alpha * r0n;
+    q.step("Universal anomaly, starting value",
+           ar0 > 1e-6    ? "\\chi_0 \\approx \\sqrt{\\mu}\\,\\Delta t'\\,\\alpha"
+           : ar0 < -1e-6 ? "\\chi_0 \\approx \\pm\\sqrt{-a}\\,\\ln\\frac{-2 \\mu \\alpha \\Delta t}{\\mathbf{r}_0 \\cdot \\mathbf{v}_0 \\pm \\sqrt{-\\mu a}\\,(1 - \\alpha r_0)}"
+                         : "\\chi_0 \\approx \\frac{\\sqrt{\\mu}\\,\\Delta t'}{r_0}",
+           tex("#", {log[0].chi}), log[0].chi, "km^0.5");
+    std::vector<double> cells;
+    for (std::size_t k = 0; k < log.size(); ++k) cells.insert(cells.end(), {double(k), log[k].chi, log[k].residual});
+    q.step("Universal anomaly by Laguerre's iteration (Conway 1986)",
+           "F(\\chi) = \\frac{\\mathbf{r}_0 \\cdot \\mathbf{v}_0}{\\sqrt{\\mu}} \\chi^2 C + (1 - \\alpha r_0) \\chi^3 S + r_0 \\chi - \\sqrt{\\mu}\\,\\Delta t' = 0,\\quad "
+           "\\chi_{k+1} = \\chi_k - \\frac{5 F}{F' \\pm \\sqrt{|16 F'^2 - 20 F F''|}}",
+           tex("#", {p.chiReduced}), p.chiReduced, "km^0.5");
+    q.table({"k", "\\chi_k,\\ \\mathrm{km}^{0.5}", "F(\\chi_k),\\ \\mathrm{km}^{1.5}"}, std::move(cells));
+  }
   const double chi = p.chiReduced, chi2 = chi * chi, z = p.alpha * chi2;
   if (p.revolutions != 0.0)
     q.step("Universal anomaly for the whole Δt", "\\chi = \\chi' + N \\frac{2\\pi}{\\sqrt{\\alpha}}",

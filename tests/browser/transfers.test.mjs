@@ -278,3 +278,30 @@ test('the first orbit shows against the Earth it hugs: its line and the disc con
     await p.close();
   }
 });
+
+test('the work shows Lambert\'s and the propagation\'s iterations as a table, the core\'s rows', async () => {
+  const { createApsis } = await import('../../wasm/apsis.mjs');
+  const calc = await createApsis();
+  const p = await openPage(env, env.url);
+  const { page } = p;
+  await ready(page);
+  for (const id of ['orbit.lambert', 'orbit.propagate']) {
+    const want = calc.solve(id, calc.problems().find((q) => q.id === id).example).steps.find((s) => s.table).table;
+    await page.locator(sel(id, 'details > summary:has-text("Show the work")')).first().click();
+    const got = await page.locator(sel(id, '.iterations table')).evaluate((t) => ({
+      heads: [...t.tHead.rows[0].cells].map((c) => c.textContent.replace(/\s+/g, '')),
+      rows: [...t.tBodies[0].rows].map((r) => [...r.cells].map((c) => Number(c.textContent))),
+    }));
+    assert.equal(got.heads[0], 'k', `${id} heads ${got.heads}`);
+    assert.equal(got.heads.length, 3);
+    assert.equal(got.rows.length, want.rows.length, `${id}: ${got.rows.length} rows shown, the core gives ${want.rows.length}`);
+    got.rows.forEach((r, k) => {
+      assert.equal(r[0], k);
+      near(r[1], want.rows[k][1], 1e-9 * Math.abs(want.rows[k][1]), `${id} iterate ${k}`);
+      near(r[2], want.rows[k][2], 1e-3 * Math.abs(want.rows[k][2]) + 1e-300, `${id} residual ${k}`);
+    });
+    assert.equal(got.rows.at(-1)[2], 0, `${id}: the last residual`);
+  }
+  assert.deepEqual(p.problems, []);
+  await p.close();
+});

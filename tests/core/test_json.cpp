@@ -244,3 +244,31 @@ TEST(Json, SolutionJsonCarriesOutputsExactly) {
   ASSERT_TRUE(apsis_test::JsonReader::parse(solutionToJson(unknown), j, err)) << err;
   EXPECT_EQ(j.at("error").at("input").kind, apsis_test::Json::Kind::Null);
 }
+
+TEST(Json, AStepsTableCrossesExactly) {
+  // An iteration's table (Request::table) as "table": {"columns": [...], "rows": [[...], ...]},
+  // every cell exact; a step without one has no "table" key.
+  const Solution s = solve("orbit.lambert", findProblem("orbit.lambert")->example);
+  ASSERT_TRUE(s.ok);
+  apsis_test::Json j;
+  std::string err;
+  ASSERT_TRUE(apsis_test::JsonReader::parse(solutionToJson(s), j, err)) << err;
+  const auto& steps = j.at("steps").items;
+  ASSERT_EQ(steps.size(), s.steps.size());
+  std::size_t tables = 0;
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    const Step& st = s.steps[k];
+    const apsis_test::Json* t = steps[k].find("table");
+    ASSERT_EQ(t != nullptr, !st.columns.empty()) << st.title;
+    if (t == nullptr) continue;
+    ++tables;
+    const auto& cols = t->at("columns").items;
+    ASSERT_EQ(cols.size(), st.columns.size());
+    for (std::size_t c = 0; c < cols.size(); ++c) EXPECT_EQ(cols[c].text, st.columns[c]);
+    const auto& rows = t->at("rows").items;
+    ASSERT_EQ(rows.size() * cols.size(), st.cells.size());
+    for (std::size_t r = 0; r < rows.size(); ++r)
+      for (std::size_t c = 0; c < cols.size(); ++c) EXPECT_EQ(rows[r].items.at(c).number, st.cells[r * cols.size() + c]) << r << "," << c;
+  }
+  EXPECT_EQ(tables, 1u);
+}

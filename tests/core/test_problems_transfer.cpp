@@ -37,6 +37,31 @@ void expectError(const char* id, const Inputs& in, const std::string& key) {
 }
 using apsis_test::with;
 using apsis_test::without;
+// A step whose title starts with `title` carries its iteration's table (Request::table): columns
+// k, the iterate, its residual; rows minRows..maxRows with k = 0, 1, ...; the first iterate is
+// the value of the step titled `start` (when given), the last the step's own value, and the
+// last residual is within tol of 0, below the first.
+void expectIterationTable(const Solution& s, const char* title, const char* start, std::size_t minRows, std::size_t maxRows, double tol) {
+  const auto at = [&](const char* t, bool prefix) {
+    return std::find_if(s.steps.begin(), s.steps.end(), [&](const Step& st) { return prefix ? st.title.rfind(t, 0) == 0 : st.title == t; });
+  };
+  const auto it = at(title, true);
+  ASSERT_NE(it, s.steps.end()) << title;
+  ASSERT_EQ(it->columns.size(), 3u) << title;
+  const std::size_t rows = it->cells.size() / 3;
+  ASSERT_EQ(it->cells.size(), 3 * rows);
+  EXPECT_GE(rows, minRows);
+  EXPECT_LE(rows, maxRows);
+  for (std::size_t r = 0; r < rows; ++r) EXPECT_EQ(it->cells[3 * r], double(r));
+  if (start) {
+    const auto st = at(start, false);
+    ASSERT_NE(st, s.steps.end()) << start;
+    EXPECT_EQ(st->value, it->cells[1]);
+  }
+  EXPECT_EQ(it->value, it->cells[3 * rows - 2]);
+  EXPECT_LE(std::fabs(it->cells[3 * rows - 1]), tol);
+  EXPECT_LT(std::fabs(it->cells[3 * rows - 1]), std::fabs(it->cells[2]));
+}
 bool warnsAbout(const Solution& s, const char* word) {
   return std::any_of(s.warnings.begin(), s.warnings.end(), [&](const std::string& w) { return w.find(word) != std::string::npos; });
 }
@@ -228,10 +253,9 @@ TEST(ProblemsTransfer, PropagateValladoExample2_4) {
   EXPECT_NEAR(out(s, "vy_t_kms"), -1.916735, 5e-7);
   EXPECT_NEAR(out(s, "vz_t_kms"), -6.112511, 5e-7);
   EXPECT_NEAR(out(s, "f") * out(s, "gdot") - out(s, "fdot_1s") * out(s, "g_s"), 1.0, 1e-12);
-  // The iteration table is in the steps: a starting value and a few iterates.
-  const auto n = std::count_if(s.steps.begin(), s.steps.end(), [](const Step& st) { return st.title.find("Universal anomaly, ") == 0; });
-  EXPECT_GE(n, 2);
-  EXPECT_LE(n, 8);
+  // The iteration's table in the steps: k, chi_k, F(chi_k), from the starting value's step to the
+  // step's own value, with F (km^1.5, against sqrt(mu) dt = 1.5e6) falling to rounding.
+  expectIterationTable(s, "Universal anomaly by Laguerre", "Universal anomaly, starting value", 2, 8, 1e-6);
 }
 
 TEST(ProblemsTransfer, PropagateBackAndForthAndAgreesWithTimeOfFlight) {
@@ -316,6 +340,8 @@ TEST(ProblemsTransfer, LambertCurtisExample5_2) {
   EXPECT_NEAR(out(s, "i_deg"), 30.19, 5e-3);
   EXPECT_EQ(s.output("tof_min_s"), nullptr);
   EXPECT_TRUE(s.warnings.empty());
+  // The iteration's table: k, x_k, T(x_k) - T from Izzo's starter to x, the residual to rounding.
+  expectIterationTable(s, "Izzo's x by Householder", nullptr, 2, 6, 1e-12);
 }
 
 TEST(ProblemsTransfer, LambertFlownByPropagateLandsOnR2) {

@@ -79,7 +79,12 @@ test('solve() results and steps have the declared fields', () => {
     assert.equal(r.ok, true, p.id);
     checkObject(r, S, `${p.id} result`);
     checkObject(r.constants, C, `${p.id} constants`);
-    for (const s of r.steps) checkObject(s, St, `${p.id} step ${s.title}`);
+    for (const s of r.steps) {
+      checkObject(s, St, `${p.id} step ${s.title}`);
+      if (!s.table) continue;
+      checkObject(s.table, fields('StepTable'), `${p.id} step ${s.title} table`);
+      assert.ok(s.table.rows.length > 0 && s.table.rows.every((row) => row.length === s.table.columns.length && row.every(Number.isFinite)), `${p.id} step ${s.title}: a row of ${s.table.columns.length} numbers per iterate`);
+    }
     const bad = calc.solve(p.id, { ...p.example, [p.inputs[0].key]: NaN });
     assert.equal(bad.ok, false, `${p.id} with NaN`);
     checkObject(bad, E, `${p.id} error`);

@@ -266,6 +266,8 @@ test('every step, rendered to text, reads back and evaluates to its value within
       const text = texToText(s.substituted);
       let why;
       try { why = checkStep(s, text); checked++; } catch (e) { why = `does not read: ${e.message}`; }
+      // An iteration's table ends where its step does: the last row's iterate is the value.
+      if (!why && s.table && s.table.rows.at(-1)[1] !== s.value) why = `its table ends at ${s.table.rows.at(-1)[1]}`;
       if (why && !failures.has(where)) failures.set(where, `${why}\n      inputs ${JSON.stringify(inputs)}\n      text   ${text}\n      value  ${s.value} ${s.unit}`);
     }
   }
