@@ -90,8 +90,11 @@ function show(calc, cases) {
       lines.push(`${String(k + 1).padStart(3)}. ${s.title}`);
       lines.push(`      ${texToText(s.formula)}`);
       if (s.table) for (const l of tableLines(s.table)) lines.push(`      ${l}`);
-      lines.push(`      ${substitutionLine(s.substituted)}`);
-      lines.push(`      = ${fmt(s.value)}${s.unit ? ' ' + s.unit : ''}${s.output ? `   [${s.output}]` : ''}`);
+      // A substitution that is the value itself (a starting value, an iteration's end) is
+      // printed once, on the value's line.
+      const sub = substitutionLine(s.substituted), value = `= ${fmt(s.value)}`;
+      if (sub !== value) lines.push(`      ${sub}`);
+      lines.push(`      ${value}${s.unit ? ' ' + s.unit : ''}${s.output ? `   [${s.output}]` : ''}`);
     });
     for (const w of r.warnings) lines.push(`   warning: ${w}`);
     lines.push(`   constants: ${r.constants.preset} preset, μ = ${r.constants.mu_km3s2} km^3/s^2, R = ${fmt(r.constants.radius_km)} km`);

@@ -87,3 +87,31 @@ test('bad inputs of the transfer problems: each error names its key', () => {
   // The Lambert minimum time is in its message.
   assert.match(results[good.length + 13].error.message, /shortest takes \d/);
 });
+
+test('`show` prints an iteration as a table: its heads, a row per iterate, the value once', async () => {
+  const r = await runCli(['show', '-'], JSON.stringify([{ id: 'curtis-ex5-2', problem: 'orbit.lambert', inputs: curtis52 },
+    { id: 'vallado-ex2-4', problem: 'orbit.propagate', inputs: vallado24 }]));
+  assert.equal(r.status, 0, r.stderr);
+  const lines = r.stdout.split('\n').map((l) => l.trim());
+  for (const [title, head, rows] of [["Izzo's x by Householder's iteration", /^k\s+x_k\s+T\(x_k\) − T$/, results[2].steps],
+    ["Universal anomaly by Laguerre's iteration", /^k\s+χ_k, km\^0\.5\s+F\(χ_k\), km\^1\.5$/, results[1].steps]]) {
+    const at = lines.findIndex((l) => l.includes(title));
+    assert.ok(at > 0, `${title} is shown`);
+    assert.match(lines[at + 2], head);
+    const table = rows.find((s) => s.table).table;
+    // Each row: k, the iterate to ten figures (as the JSON gives it), the residual.
+    table.rows.forEach((row, k) => {
+      const cells = lines[at + 3 + k].split(/\s+/).map(Number);
+      assert.equal(cells[0], k);
+      assert.ok(Math.abs(cells[1] - row[1]) <= 1e-9 * Math.abs(row[1]), `${title} row ${k}: ${lines[at + 3 + k]}`);
+    });
+    // Then the value, once: the substitution that is the value itself is not repeated.
+    assert.match(lines[at + 3 + table.rows.length], /^= /);
+    assert.doesNotMatch(lines[at + 4 + table.rows.length], /^= /);
+  }
+  // No step prints its value twice running ("= 210.4 km^0.5" after "= 210.4").
+  lines.forEach((l, k) => {
+    const prev = lines[k - 1];
+    if (k && prev.startsWith('= ')) assert.ok(l !== prev && !l.startsWith(`${prev} `), `line ${k} repeats the one before: ${l}`);
+  });
+});
