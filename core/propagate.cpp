@@ -90,18 +90,20 @@ Propagation propagate(const Eigen::Vector3d& r0, const Eigen::Vector3d& v0, doub
   // Starting value (Vallado Algorithm 8): ellipse sqrt(mu) dt alpha; hyperbola the log form;
   // otherwise (near-parabolic) the first-order sqrt(mu) dt / r0.
   double chi = target / r0n;
+  ChiStart start = ChiStart::firstOrder;
   if (alpha * r0n > 1e-6) {
     chi = target * alpha;
+    start = ChiStart::elliptic;
   } else if (alpha * r0n < -1e-6 && dtr != 0.0) {
     const double a = 1.0 / alpha, sg = dtr > 0 ? 1.0 : -1.0;
     const double den = r0.dot(v0) + sg * std::sqrt(-mu * a) * oneMinusAr0;
     const double arg = -2.0 * mu * alpha * dtr / den;
     if (arg > 0.0 && std::isfinite(arg)) {
       const double c = sg * std::sqrt(-a) * std::log(arg);
-      if (std::isfinite(c)) chi = c;
+      if (std::isfinite(c)) { chi = c; start = ChiStart::hyperbolic; }
     }
   }
-  if (dtr == 0.0) chi = 0.0;
+  if (dtr == 0.0) { chi = 0.0; start = ChiStart::firstOrder; }
 
   // Bracket [lo, hi] with F(lo) <= 0 <= F(hi). F(0) = -sqrt(mu) dt'.
   double lo = dtr >= 0 ? 0.0 : -std::fabs(chi), hi = dtr >= 0 ? std::fabs(chi) : 0.0;
@@ -118,7 +120,8 @@ Propagation propagate(const Eigen::Vector3d& r0, const Eigen::Vector3d& v0, doub
       if (!std::isfinite(span)) return fail(PropagateStatus::overflow, "dt");
     }
   }
-  if (!(chi >= lo && chi <= hi)) chi = 0.5 * (lo + hi);
+  if (!(chi >= lo && chi <= hi)) { chi = 0.5 * (lo + hi); start = ChiStart::bracketMiddle; }
+  out.start = start;
 
   eval(chi, F, dF, ddF);
   if (log) log->push_back({chi, F});

@@ -44,6 +44,12 @@ enum class PropagateStatus {
 // equation F(chi) = sqrt(mu) dt' (km^1.5) there. The first line is the starting value.
 struct ChiIterate { double chi; double residual; };
 
+// Which starting value the iteration took (Vallado 2013, Algorithm 8), so that a worked solution
+// names the formula used: sqrt(mu) dt' alpha for an ellipse, the log form for a hyperbola, the
+// first-order sqrt(mu) dt' / r0 otherwise (near-parabolic, dt' = 0, or a log form out of range),
+// or the middle of the bracket when the formula's value fell outside it.
+enum class ChiStart { elliptic, hyperbolic, firstOrder, bracketMiddle };
+
 struct Propagation {
   PropagateStatus status = PropagateStatus::ok;
   const char* input = nullptr;  // "r0", "v0", "mu", "dt" for badInput / overflow
@@ -56,6 +62,7 @@ struct Propagation {
   double dtReduced = 0;  // s, dt less the whole periods removed (ellipses), else dt
   double revolutions = 0;// whole periods removed from dt (ellipses), else 0
   int iterations = 0;
+  ChiStart start = ChiStart::firstOrder;
 };
 
 // State at t0 + dt (s, any sign) of the two-body orbit through r0 (km), v0 (km/s) about mu

@@ -209,8 +209,8 @@ struct Writer {
   void close(char c) { s += c; first = false; }
   void item() { if (!first) s += ','; first = false; }
   void str(std::string_view k, std::string_view v) { key(k); s += jsonString(v); }
-  void num(std::string_view k, double v) {
-    key(k);
+  // A number: its index in the sink (marked or not), or its JSON text.
+  void number(double v) {
     if (sink != nullptr) {
       if (marked) s += "\"\\u0001";
       s += std::to_string(sink->size());
@@ -220,29 +220,14 @@ struct Writer {
       s += jsonNumber(v);
     }
   }
+  void num(std::string_view k, double v) { key(k); number(v); }
+  void numItem(double v) { item(); number(v); }  // a number as an array item
   void boolean(std::string_view k, bool v) { key(k); s += v ? "true" : "false"; }
-  // A number as an array item.
-  void numItem(double v) {
-    item();
-    if (sink != nullptr) {
-      s += std::to_string(sink->size());
-      sink->push_back(v);
-    } else {
-      s += jsonNumber(v);
-    }
-  }
 };
 
 void writeInputValue(Writer& w, const InputValue& v) {
   switch (v.kind) {
-    case ValueKind::Number:
-      if (w.sink != nullptr) {
-        w.raw("\"\\u0001" + std::to_string(w.sink->size()) + "\"");
-        w.sink->push_back(v.number);
-      } else {
-        w.raw(jsonNumber(v.number));
-      }
-      break;
+    case ValueKind::Number: w.number(v.number); break;  // the schema's writer is marked
     case ValueKind::Text: w.raw(jsonString(v.text)); break;
     case ValueKind::Bool: w.raw(v.number != 0 ? "true" : "false"); break;
     default: w.raw("null"); break;

@@ -93,15 +93,15 @@ void solve(Request& q) {
     q.step("Time less whole periods", "\\Delta t' = \\Delta t - N T,\\; T = 2\\pi \\sqrt{\\frac{a^3}{\\mu}}", tex("# - # \\times #", {dt, p.revolutions, T}),
            p.dtReduced, "s");
   }
-  // The starting value (Vallado 2013, Algorithm 8, as core/propagate.cpp takes it), then the
+  // The starting value, by the formula the kernel took (Vallado 2013, Algorithm 8), then the
   // iteration as a table: each iterate with its residual.
   if (!log.empty()) {
-    const double ar0 = p.alpha * r0n;
-    q.step("Universal anomaly, starting value",
-           ar0 > 1e-6    ? "\\chi_0 \\approx \\sqrt{\\mu}\\,\\Delta t'\\,\\alpha"
-           : ar0 < -1e-6 ? "\\chi_0 \\approx \\pm\\sqrt{-a}\\,\\ln\\frac{-2 \\mu \\alpha \\Delta t}{\\mathbf{r}_0 \\cdot \\mathbf{v}_0 \\pm \\sqrt{-\\mu a}\\,(1 - \\alpha r_0)}"
-                         : "\\chi_0 \\approx \\frac{\\sqrt{\\mu}\\,\\Delta t'}{r_0}",
-           tex("#", {log[0].chi}), log[0].chi, "km^0.5");
+    const char* startFormula = "\\chi_0 \\approx \\frac{\\sqrt{\\mu}\\,\\Delta t'}{r_0}";  // ChiStart::firstOrder
+    if (p.start == ChiStart::elliptic) startFormula = "\\chi_0 \\approx \\sqrt{\\mu}\\,\\Delta t'\\,\\alpha";
+    if (p.start == ChiStart::hyperbolic)
+      startFormula = "\\chi_0 \\approx \\pm\\sqrt{-a}\\,\\ln\\frac{-2 \\mu \\alpha \\Delta t}{\\mathbf{r}_0 \\cdot \\mathbf{v}_0 \\pm \\sqrt{-\\mu a}\\,(1 - \\alpha r_0)}";
+    if (p.start == ChiStart::bracketMiddle) startFormula = "\\chi_0 = \\frac{\\chi_{lo} + \\chi_{hi}}{2}";
+    q.step("Universal anomaly, starting value", startFormula, tex("#", {log[0].chi}), log[0].chi, "km^0.5");
     std::vector<double> cells;
     for (std::size_t k = 0; k < log.size(); ++k) cells.insert(cells.end(), {double(k), log[k].chi, log[k].residual});
     q.step("Universal anomaly by Laguerre's iteration (Conway 1986)",

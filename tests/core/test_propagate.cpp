@@ -182,6 +182,30 @@ TEST(Propagate, ZeroTimeAndRadialAndParabolicStates) {
   EXPECT_LT(radial.r.x(), 10000.0 - 100.0);
 }
 
+TEST(Propagate, ReportsTheStartingValueItTook) {
+  // Vallado (2013) Algorithm 8 by conic, as the worked solution names it (ChiStart): the first
+  // iterate is that formula's value.
+  const Vector3d r(7000, 0, 0);
+  std::vector<ChiIterate> log;
+  const double v = std::sqrt(kMu / 7000.0);
+  const Propagation ell = propagate(r, {0, v, 0}, kMu, 600.0, &log);  // circular
+  EXPECT_EQ(ell.start, ChiStart::elliptic);
+  EXPECT_NEAR(log.front().chi, std::sqrt(kMu) * 600.0 * ell.alpha, 1e-9);
+  log.clear();
+  const Propagation hyp = propagate(r, {0, 2 * v, 0}, kMu, 3000.0, &log);  // e = 3, at periapsis
+  EXPECT_EQ(hyp.start, ChiStart::hyperbolic);
+  const double a = 1.0 / hyp.alpha;
+  EXPECT_NEAR(log.front().chi, std::sqrt(-a) * std::log(-2 * kMu * hyp.alpha * 3000.0 / (std::sqrt(-kMu * a) * (1 - hyp.alpha * 7000.0))), 1e-9);
+  // Ten minutes on the same hyperbola: the log form (11.7 km^0.5) falls short of the bracket the
+  // search finds (F < 0 up to 23.5), so the iteration starts from the bracket's middle.
+  EXPECT_EQ(propagate(r, {0, 2 * v, 0}, kMu, 600.0).start, ChiStart::bracketMiddle);
+  log.clear();
+  const Propagation par = propagate(r, {0, std::sqrt(2 * kMu / 7000.0), 0}, kMu, 600.0, &log);  // alpha = 0
+  EXPECT_EQ(par.start, ChiStart::firstOrder);
+  EXPECT_NEAR(log.front().chi, std::sqrt(kMu) * 600.0 / 7000.0, 1e-9);
+  EXPECT_EQ(propagate(r, {0, v, 0}, kMu, 0.0).start, ChiStart::firstOrder);
+}
+
 TEST(Propagate, BatchEqualsSingleCalls) {
   Rng rng(702);
   const std::size_t n = 50;
