@@ -76,7 +76,7 @@ export function createPanel(ctx, spec) {
   }
 
   const outputRows = new Map();
-  const tbody = h('tbody');
+  const tbody = h('tbody', { role: 'rowgroup' });
   for (const out of spec.outputs) {
     const row = createOutputRow(ctx, out, () => render());
     outputRows.set(out.key, row);
@@ -99,11 +99,13 @@ export function createPanel(ctx, spec) {
   }
   const yearNote = h('p', { class: 'year-note', hidden: true });
   const staleNote = h('span', { class: 'stale-note', hidden: true, text: ' — out of date until the inputs are fixed' });
+  // Explicit table roles: a phone lays the rows out as grids (web/style.css), and a browser may
+  // then drop a table's implicit semantics (Safari does).
+  const head = (text, cls, kid) => h('th', { scope: 'col', role: 'columnheader', class: cls, text }, kid);
   const results = h('div', { class: 'results' },
-    h('table', { class: 'outputs' }, h('caption', null, 'Results', staleNote),
-      h('thead', null, h('tr', null, h('th', { scope: 'col', text: 'Quantity' }), h('th', { scope: 'col', class: 'num', text: 'Value' }),
-        h('th', { scope: 'col', text: 'Unit' }), h('th', { scope: 'col', class: 'noprint' }, h('span', { class: 'offscreen', text: 'Copy' })),
-        h('th', { scope: 'col', class: 'ex-only', text: 'Your answer' }))),
+    h('table', { class: 'outputs', role: 'table' }, h('caption', null, 'Results', staleNote),
+      h('thead', { role: 'rowgroup' }, h('tr', { role: 'row' }, head('Quantity'), head('Value', 'num'), head('Unit'),
+        head(undefined, 'noprint', h('span', { class: 'offscreen', text: 'Copy' })), head('Your answer', 'ex-only'))),
       tbody),
     h('p', { class: 'ex-only ex-note', text: `Exercise: the results are hidden. Type your answer beside a quantity, in the unit shown: it is right within ${(ctx.tolerance ?? 0.005) * 100}% of the computed value. “Show the work” reveals the solution.` }),
     yearNote, warnings, used, workBox);
@@ -441,7 +443,7 @@ function convertedText(x) {
 function createOutputRow(ctx, out, rerender) {
   const choices = unitChoices(ctx.units, out.dimension);
   const coreUnit = choices ? coreUnitId(choices, out.unit) : null;
-  const cell = h('td', { class: 'num', 'data-output': out.key });
+  const cell = h('td', { class: 'num', role: 'cell', 'data-output': out.key });
   let value;
   const unitCell = choices
     ? selectOf(choices.map((c) => [c.id, c.label]), coreUnit, { 'aria-label': `Unit of ${out.label}`, class: 'unit', onchange: () => { rerender(); ctx.onChange?.(); } })
@@ -464,8 +466,8 @@ function createOutputRow(ctx, out, rerender) {
     verdict.className = `verdict ${ok ? 'right' : 'wrong'}`;
   };
   answer.addEventListener('input', check);
-  const tr = h('tr', null, h('th', { scope: 'row', text: out.label || out.key }), cell, h('td', { class: 'u' }, unitCell), h('td', { class: 'noprint' }, copy),
-    h('td', { class: 'ex-only' }, answer, ' ', verdict));
+  const tr = h('tr', { role: 'row' }, h('th', { scope: 'row', role: 'rowheader', text: out.label || out.key }), cell,
+    h('td', { class: 'u', role: 'cell' }, unitCell), h('td', { class: 'noprint', role: 'cell' }, copy), h('td', { class: 'ex-only', role: 'cell' }, answer, ' ', verdict));
   return {
     check,
     tr,

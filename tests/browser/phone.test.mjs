@@ -113,23 +113,48 @@ test('on a desktop the sites table fits and shows no scroll cue', async () => {
   await p.close();
 });
 
-test('on a phone a results table of short numbers fits, each unit menu whole beside its Copy button', async () => {
-  // A results table's menus are as wide as the chosen unit (web/style.css, field-sizing): as wide
-  // as their longest unit ("Julian years"), these two tables scrolled sideways and the sticky
-  // Copy column hid the menus' arrows.
+test('on a phone every results table fits: each quantity above its value, unit and Copy button, the values lined up', async () => {
+  // web/style.css lays a result out in two lines on a phone. In one row, as on a desktop,
+  // orbit.propagate's table was 39 px wider than the phone (Lagrange ḟ's 15 digits), seven more
+  // scrolled sideways by 4-19 px, and the sticky Copy column covered their unit menus.
   const p = await openPage(env, env.url, PHONE);
   const { page } = p;
   await ready(page);
-  for (const problem of ['orbit.shape', 'transfer.hohmann']) {
-    const got = await page.locator(`[data-problem="${problem}"] .results`).evaluate((box) => {
-      const rows = [...box.querySelectorAll('table.outputs tbody tr')].filter((tr) => tr.querySelector('select.unit'));
-      const hidden = rows.filter((tr) => tr.querySelector('select.unit').getBoundingClientRect().right > tr.querySelector('td.noprint').getBoundingClientRect().left + 0.5);
-      return { over: box.scrollWidth - box.clientWidth, menus: rows.length, hidden: hidden.map((tr) => tr.cells[0].textContent) };
-    });
-    assert.equal(got.over, 0, `${problem}: the results table is ${got.over} px wider than the phone`);
-    assert.ok(got.menus >= 5, `${problem}: ${got.menus} unit menus`);
-    assert.deepEqual(got.hidden, [], `${problem}: unit menus under the Copy column`);
+  const measure = () => page.locator('[data-problem]').evaluateAll((panels) => panels.map((panel) => {
+    const box = panel.querySelector('.results');
+    const rows = [...box.querySelectorAll('table.outputs tbody tr')].filter((tr) => !tr.hidden);
+    const r = (e) => e.getBoundingClientRect();
+    const bad = [];
+    const rights = new Set();
+    for (const tr of rows) {
+      const [q, value, unit, copy, answer] = tr.cells;
+      const shown = document.body.classList.contains('exercise') ? answer : value;
+      if (!(r(q).bottom <= r(shown).top + 0.5)) bad.push(`${q.textContent}: the quantity is beside its value`);
+      if (!(r(unit).right <= r(copy).left + 0.5 && r(shown).right <= r(unit).left + 0.5)) bad.push(`${q.textContent}: value, unit and Copy overlap`);
+      const menu = unit.querySelector('select');
+      if (menu && r(menu).right > r(unit).right + 0.5) bad.push(`${q.textContent}: the unit menu is cut`);
+      rights.add(Math.round(r(value).right));
+    }
+    return { id: panel.dataset.problem, over: box.scrollWidth - box.clientWidth, rows: rows.length, bad, rights: rights.size };
+  }));
+  const got = await measure();
+  assert.ok(got.length >= 20, `${got.length} panels`);
+  for (const t of got) {
+    assert.equal(t.over, 0, `${t.id}: the results table is ${t.over} px wider than the phone`);
+    assert.ok(t.rows >= 1, `${t.id}: no results`);
+    assert.deepEqual(t.bad, [], t.id);
+    assert.equal(t.rights, 1, `${t.id}: the values end at ${t.rights} different places`);
   }
+  // The tables stay tables for a screen reader (explicit roles in web/form.mjs).
+  const table = page.locator('[data-problem="orbit.propagate"]').getByRole('table', { name: 'Results' });
+  assert.equal(await table.getByRole('rowheader', { name: 'Lagrange g', exact: true }).count(), 1);
+  assert.equal(await table.getByRole('columnheader', { name: 'Value' }).count(), 1);
+  assert.ok((await table.getByRole('row').count()) >= 17);
+  assert.ok((await table.getByRole('cell').count()) >= 3 * 16);
+  // Exercise mode: the answer box takes the value's place.
+  await page.locator('#exercise').check();
+  await frames(page);
+  for (const t of await measure()) assert.deepEqual(t.bad, [], `exercise mode: ${t.id}`);
   assert.deepEqual(p.problems, []);
   await p.close();
 });

@@ -86,8 +86,9 @@ test('phone: "Julian years" shows whole, and every results table keeps its Copy 
   }
   assert.ok(await page.evaluate(() => document.documentElement.scrollWidth <= innerWidth), 'the page scrolls sideways');
   // Each results table: its Copy buttons inside the screen and its scroll box, at the start and
-  // scrolled to the end; a table wider than its box says it scrolls.
-  const bad = await page.locator('.results').evaluateAll(async (boxes) => {
+  // scrolled to the end; a table wider than its box says it scrolls. At the page's own type size
+  // every table fits the phone (phone.test.mjs); at 200% (WCAG 1.4.4, text resized) some do not.
+  const check = () => page.locator('.results').evaluateAll(async (boxes) => {
     const out = [];
     const frame = () => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
     let wide = 0;
@@ -113,8 +114,12 @@ test('phone: "Julian years" shows whole, and every results table keeps its Copy 
     }
     return { out, wide };
   });
-  assert.deepEqual(bad.out, []);
-  assert.ok(bad.wide > 0, 'no results table is wider than the phone: the cue is untested');
+  assert.deepEqual((await check()).out, []);
+  await page.evaluate(() => { document.documentElement.style.fontSize = '200%'; });
+  await frames(page);
+  const large = await check();
+  assert.deepEqual(large.out, [], 'at 200% type');
+  assert.ok(large.wide > 0, 'no results table is wider than the phone at 200% type: the cue is untested');
   assert.deepEqual(p.problems, []);
   await p.close();
 });
