@@ -19,7 +19,7 @@ namespace {
 const InRow kCommon[] = {
     {"constants", "Constants preset", "", "choice", "precise (IAU/IERS, WGS-84), course (the homework answer key) or slides (the launch lecture)", OPT | DEF, 0, 0, 0, "common"},
     {"body", "Central body", "", "choice", "the Earth (default), the Sun, the Moon, a planet or Pluto: sets μ, the radius and the rotation rate", OPT | DEF, 0, 0, 0, "common"},
-    {"mu_km3s2", "Gravitational parameter μ", "km^3/s^2", "mu", "overrides the central body's μ (the body's radius stays unless radius_km is given)", OPT | MIN | MAX, 1e-6, 1e13, 0, "common"},
+    {"mu_km3s2", "Gravitational parameter μ", "km^3/s^2", "mu", "overrides the central body's μ; its radius stays, unless radius_km is given too", OPT | MIN | MAX, 1e-6, 1e13, 0, "common"},
     {"radius_km", "Body radius for altitudes", "km", "length", "overrides the radius that altitudes are measured from", OPT | MIN | MAX, kMinSize, 1e7, 0, "common"},
     {"site_radius_km", "Site radius for rotation speed", "km", "length", "overrides the radius used for a launch site's rotation speed", OPT | MIN | MAX, kMinSize, 1e5, 0, "common"},
     {"omega_rads", "Rotation rate ω", "rad/s", "rate", "overrides the central body's rotation rate", OPT | MIN | MAX, -1e-2, 1e-2, 0, "common"},

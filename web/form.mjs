@@ -35,7 +35,7 @@ function initialText(spec, example) {
  *  key alone; the page drops the "(key)" and puts the schema's label for a bare key, and starts
  *  the sentence with a capital ("needs exactly two of rp_km, ra_km" reads "… periapsis radius
  *  r_p, apoapsis radius r_a"). The CLI keeps the keys (wasm/cli.mjs). */
-export function inWords(message, spec, rule = false) {
+export function inWords(message, spec, rule = false, capital = true) {
   const names = new Map();
   for (const r of [...(spec?.inputs ?? []), ...(spec?.outputs ?? [])]) if (r.label && !names.has(r.key)) names.set(r.key, r.label);
   let s = String(message ?? '').replace(/\s*\(([A-Za-z][A-Za-z0-9_]*)\)/g, (m, k) => (names.has(k) ? '' : m));
@@ -46,7 +46,7 @@ export function inWords(message, spec, rule = false) {
   s = s.replace(word, (m, k) => (names.has(k) ? say(k) : m));
   // "r1_km|alt1_km" reads "radius r₁ or altitude of point 1"; "a|a" and "x (x)" once.
   if (rule) s = s.replace(/([^|,;]+)\|\1(?![^|,;])/g, '$1').replace(/\|/g, ' or ').replace(/([^,;()]+) \(\1\)/g, '$1');
-  return s.charAt(0).toUpperCase() + s.slice(1);
+  return capital ? s.charAt(0).toUpperCase() + s.slice(1) : s;
 }
 
 /** Inputs that are two ways of giving one value (a group of two in the schema, such as r1_km
@@ -69,7 +69,7 @@ export function createPanel(ctx, spec) {
   const advancedBox = h('details', { class: 'advanced' }, h('summary', { text: 'Constants and overrides' }), advanced);
 
   for (const ins of spec.inputs) {
-    const field = createField(ctx, id, ins, spec.example);
+    const field = createField(ctx, id, ins, spec.example, (help) => inWords(help, spec, false, false));
     fields.set(ins.key, field);
     (COMMON_INPUTS.has(ins.key) ? advanced : main).appendChild(field.row);
     if (COMMON_INPUTS.has(ins.key) && ins.key !== 'constants' && ins.key !== 'body' && field.text() !== '') advancedBox.open = true;
@@ -336,7 +336,8 @@ function describeConstants(c) {
   return `Constants: ${c.preset} preset, ${c.body}: ${parts.join(', ')}.`;
 }
 
-function createField(ctx, problemId, ins, example) {
+// say: the help text as the page speaks it (inWords: labels for the keys the CLI's help names).
+function createField(ctx, problemId, ins, example, say) {
   const inputId = newId(`in-${problemId}-${ins.key}`);
   const label = h('label', { for: inputId, text: ins.label || ins.key });
   const init = initialText(ins, example);
@@ -373,7 +374,7 @@ function createField(ctx, problemId, ins, example) {
   }
   const unitText = choices ? unitSelect : h('span', { class: 'unit', text: prettyUnit(ins.unit) });
   const row = h('div', { class: 'field' + (ins.kind === 'bool' ? ' bool' : '') }, label, input, unitText,
-    ins.help ? h('small', { class: 'help', text: ins.help }) : null);
+    ins.help ? h('small', { class: 'help', text: say(ins.help) }) : null);
   if (ins.help) {
     const helpId = newId('help');
     row.lastChild.id = helpId;

@@ -18,7 +18,7 @@ const InRow kIn[] = {
     {"lon_deg", "East longitude λ_E", "deg", "angle", "of the site, east positive", MIN | MAX, -kAng, kAng, 0, nullptr},
     {"inc_deg", "Target inclination i", "deg", "angle", "at least the latitude", MIN | MAX, 0, 180, 0, nullptr},
     {"raan_deg", "Target RAAN Ω", "deg", "angle", "right ascension of the ascending node", MIN | MAX, -kAng, kAng, 0, nullptr},
-    {"date", "Date (UTC)", "", "text", "YYYY-MM-DD; t_asc1_s…t_desc3_s give the next 3 days, s after 00:00 UTC of it", 0, 0, 0, 0, nullptr},
+    {"date", "Date (UTC)", "", "text", "YYYY-MM-DD; the windows' times are in s after 00:00 UTC of this date, those of the next 3 days included", 0, 0, 0, 0, nullptr},
     {"dut1_s", "UT1 − UTC", "s", "time", "from IERS Bulletin A; default 0", OPT | DEF | MIN | MAX, -1, 1, 0, nullptr},
     {"alt_km", "Orbit altitude h", "km", "length", "circular orbit for the ground azimuths", OPT | DEF | MIN | MAX, 0, 1e6, 200, nullptr},
 };
@@ -162,8 +162,8 @@ extern const ProblemDef kLaunchWindow = {
     "launch.window", "Launch windows on a date", "launch",
     "When the site passes under the orbit plane, northbound and southbound: the local sidereal times, the first UTC instants on the "
      "date (and the next three days), and the azimuths to fly.",
-    "Give lat_deg, lon_deg, inc_deg, raan_deg and date (YYYY-MM-DD); times are s after 00:00 UTC of date, t_asc1_s…t_desc3_s on the "
-     "next 3 days.",
+    "Give lat_deg, lon_deg, inc_deg, raan_deg and date as YYYY-MM-DD. The windows' times are in s after 00:00 UTC of that "
+     "day, those of the next 3 days included.",
     APSIS_ROWS(kIn), APSIS_ROWS(kOut),
     "lat_deg=28.5 lon_deg=-80.6 inc_deg=51.6 raan_deg=120 date=2024-03-20",
     solve, kNeedSiteRadius | kNeedRotation, APSIS_NO_ERRATA};

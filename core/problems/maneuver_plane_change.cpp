@@ -12,7 +12,7 @@ namespace {
 
 const InRow kIn[] = {
     {"di_deg", "Plane change Δi", "deg", "angle", "angle between the old and new orbit planes", MIN | MAX, 0, 180, 0, nullptr},
-    {"v1_kms", "Speed before v_1", "km/s", "speed", "or give a circular orbit's r_km or alt_km", MIN | MAX, 0, 1e5, 0, "speed"},
+    {"v1_kms", "Speed before v_1", "km/s", "speed", "or give r_km or alt_km", MIN | MAX, 0, 1e5, 0, "speed"},
     {"r_km", "Circular orbit radius r", "km", "length", "v_1 = sqrt(mu/r)", MIN | MAX, kMinSize, kBig, 0, "speed"},
     {"alt_km", "Circular orbit altitude h", "km", "length", "above the surface", MIN | MAX, 0, kBig, 0, "speed"},
     {"v2_kms", "Speed after v_2", "km/s", "speed", "default: v_1 (a pure plane change)", OPT | MIN | MAX, 0, 1e5, 0, nullptr},

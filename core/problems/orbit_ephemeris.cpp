@@ -17,7 +17,7 @@ namespace {
 const InRow kIn[] = {
     {"orbit", "Body by name", "", "choice", "planets by Standish's Table 1, small bodies from their JPL solution; or give the elements", OPT, 0, 0, 0, nullptr},
     {"a_au", "Semi-major axis a", "au", "none", "the orbit's size", MIN | MAX, 1e-6, 1e4, 0, "a"},
-    {"a_km", "Semi-major axis a", "km", "length", "instead of a_au", MIN | MAX, 1.0, kBig, 0, "a"},
+    {"a_km", "Semi-major axis a", "km", "length", "or give a in km, instead of au", MIN | MAX, 1.0, kBig, 0, "a"},
     {"e", "Eccentricity e", "", "none", "below 1", OPT | MIN | MAX, 0, 1e6, 0, nullptr},
     {"i_deg", "Inclination i", "deg", "angle", "to the ecliptic; default 0", OPT | DEF | MIN | MAX, 0, 180, 0, nullptr},
     {"raan_deg", "Ascending node Ω", "deg", "angle", "default 0", OPT | DEF | MIN | MAX, -kAng, kAng, 0, nullptr},

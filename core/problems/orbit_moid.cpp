@@ -16,7 +16,7 @@ namespace {
   {"orbit" k, "Orbit " k " by name", "", "choice", "a body of the ephemeris catalogue (planets at J2000 or jd), or give the elements", \
    OPT, 0, 0, 0, nullptr},                                                                                                       \
   {"a" k "_au", "Semi-major axis a" k, "au", "none", which, MIN | MAX, 1e-6, 1e4, 0, "a" k},                                     \
-  {"a" k "_km", "Semi-major axis a" k, "km", "length", "instead of a" k "_au", MIN | MAX, 1.0, kBig, 0, "a" k},                   \
+  {"a" k "_km", "Semi-major axis a" k, "km", "length", "or give a" k " in km, instead of au", MIN | MAX, 1.0, kBig, 0, "a" k},                   \
   {"e" k, "Eccentricity e" k, "", "none", "below 1", OPT | MIN | MAX, 0, 1e6, 0, nullptr},                                       \
   {"i" k "_deg", "Inclination i" k, "deg", "angle", "to the ecliptic; default 0", OPT | DEF | MIN | MAX, 0, 180, 0, nullptr},     \
   {"raan" k "_deg", "Ascending node Ω" k, "deg", "angle", "default 0", OPT | DEF | MIN | MAX, -kAng, kAng, 0, nullptr},          \

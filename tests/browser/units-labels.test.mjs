@@ -61,6 +61,16 @@ test('every panel’s rule line names its inputs by their labels, no key as a ba
     assert.match(rule, /^[A-Z]/, `${id}: "${rule}"`);
   }
   assert.ok(checked >= 20, `${checked} rule lines`);
+  // The help under each field too: the schema's help names keys for the CLI (the common μ row's
+  // "radius_km", the date's window keys); the page says the labels.
+  const helps = await page.locator('section.panel[data-problem]').evaluateAll((els) => els.flatMap((el) => {
+    const keys = new Set([...el.querySelectorAll('[data-input], [data-output]')].map((i) => i.dataset.input ?? i.dataset.output));
+    return [...el.querySelectorAll('small.help')].map((s) => ({ id: el.dataset.problem, help: s.textContent, keys: [...keys].filter((k) => k.includes('_')) }));
+  }));
+  assert.ok(helps.length >= 100, `${helps.length} help texts`);
+  for (const { id, help, keys } of helps) for (const k of keys) assert.ok(!new RegExp(`(?<![\\w.])${k}(?![\\w])`).test(help), `${id}: key ${k} in the help "${help}"`);
+  const mu = await page.locator(sel('orbit.shape', '[data-input="mu_km3s2"]')).evaluate((i) => document.getElementById(i.getAttribute('aria-describedby')).textContent);
+  assert.equal(mu, "overrides the central body's μ; its radius stays, unless body radius for altitudes is given too");
   const shape = await page.locator(sel('orbit.shape', 'p.rule')).textContent();
   assert.equal(shape, 'Give exactly two of periapsis radius r_p, apoapsis radius r_a, semi-major axis a, eccentricity e, semi-latus rectum p, period T.');
   assert.match(await page.locator(sel('orbit.two_points', 'p.rule')).textContent(), /^Give radius r₁ or altitude of point 1, and radius r₂ or altitude of point 2/);
