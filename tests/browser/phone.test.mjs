@@ -158,3 +158,20 @@ test('on a phone every results table fits: each quantity above its value, unit a
   assert.deepEqual(p.problems, []);
   await p.close();
 });
+
+test('on a phone every example value shows whole in its box', async () => {
+  // A field without a unit spans the unit's column (web/style.css): the launch date's box
+  // showed "2024-0" of 2024-03-20.
+  const p = await openPage(env, env.url, PHONE);
+  const { page } = p;
+  await ready(page);
+  const cut = await page.locator('section.panel[data-problem] input[type=text]').evaluateAll((els) => els
+    .filter((e) => e.offsetParent && e.value)
+    .filter((e) => e.scrollWidth > e.clientWidth)
+    .map((e) => `${e.closest('[data-problem]').dataset.problem}:${e.dataset.input} "${e.value}" ${e.scrollWidth}/${e.clientWidth} px`));
+  assert.deepEqual(cut, []);
+  const date = page.locator('[data-problem="launch.window"] [data-input="date"]');
+  assert.equal(await date.inputValue(), '2024-03-20');
+  assert.deepEqual(p.problems, []);
+  await p.close();
+});
