@@ -3,7 +3,7 @@
 // shown comes from calc.solve; the page only converts units with calc.units() factors.
 import { h, replaceKids, selectOf, newId, copyText, flash } from './dom.mjs';
 import { formatNumber, fullPrecision, iterationCell, parseNumber, prettyUnit, shorten } from './format.mjs';
-import { mathElement } from './tex.mjs';
+import { mathElement, mathChunks } from './tex.mjs';
 
 /** Inputs every problem takes, shown folded under "Constants and overrides". */
 export const COMMON_INPUTS = new Set(['constants', 'body', 'mu_km3s2', 'radius_km', 'site_radius_km', 'omega_rads']);
@@ -517,7 +517,11 @@ function stepItem(step, spec, row) {
   const math = (src, cls) => {
     if (!src) return null;
     const m = mathElement(document, src);
-    return h('div', { class: cls }, m ?? h('code', { text: src }));
+    if (!m) return h('div', { class: cls }, h('code', { text: src }));
+    // On a phone the formula shows in pieces that wrap (web/tex.mjs, mathChunks; web/style.css);
+    // the whole one stays, unseen there, for screen readers.
+    const pieces = mathChunks(document, src);
+    return h('div', { class: pieces ? `${cls} chunked` : cls }, m, pieces ? h('span', { class: 'chunks', 'aria-hidden': 'true' }, pieces) : null);
   };
   return h('li', { class: 'step' },
     h('h4', { text: step.title }),

@@ -16,7 +16,9 @@ export function watchScrollers(root) {
     if (over && !el.querySelector('button, input, select, a[href], [tabindex]')) el.tabIndex = 0;
     else if (el.getAttribute('tabindex') === '0') el.removeAttribute('tabindex');
   };
-  const sizes = new ResizeObserver((entries) => { for (const e of entries) check(e.target); });
+  // A scroller's children are watched for their size too: a child that grows is checked as the
+  // scroller it is in (checked as itself, a formula's unseen whole <math>, 1 px wide, took focus).
+  const sizes = new ResizeObserver((entries) => { for (const e of entries) { const el = e.target.closest(SCROLLERS); if (el) check(el); } });
   const scan = (node) => {
     if (!(node instanceof Element)) return;
     const found = node.matches(SCROLLERS) ? [node] : [];

@@ -179,7 +179,13 @@ function build(doc, node) {
   switch (node.t) {
     case 'row': {
       const kids = [];
+      let prev = null;
       for (const c of node.c) {
+        // A sign after an opening parenthesis or an operator is a prefix, set tight ((−0.4)); MathML
+        // Core takes any <mo> that is not first in its row for an infix one, spaced.
+        const sign = isMo(c, PREFIX) && prev && isMo(prev) && !CLOSERS.has(prev.v);
+        if (c.t !== 'mspace') prev = c;
+        if (sign) { const e = build(doc, c); e.setAttribute('form', 'prefix'); kids.push(e); continue; }
         // Operator names get TeX's thin space on both sides (MathML Core adds none to an <mi>).
         if (c.fn && kids.length) { const sp = el('mspace'); sp.setAttribute('width', '0.1667em'); kids.push(sp); }
         kids.push(build(doc, c));
@@ -190,7 +196,7 @@ function build(doc, node) {
     // A multi-letter name is upright by MathML Core's rule already; the attribute says so to any reader.
     case 'mi': { const e = el('mi', [], node.v); if (node.normal && !node.fn) e.setAttribute('mathvariant', 'normal'); return e; }
     case 'mn': return el('mn', [], node.v);
-    case 'mo': { const e = el('mo', [], node.v); if (node.fence) e.setAttribute('stretchy', 'true'); return e; }
+    case 'mo': { const e = el('mo', [], node.v); if (node.fence || node.still) e.setAttribute('stretchy', node.fence ? 'true' : 'false'); return e; }
     case 'mtext': return el('mtext', [], node.v);
     case 'mspace': { const e = el('mspace'); e.setAttribute('width', node.w); return e; }
     case 'frac': return el('mfrac', [build(doc, node.n), build(doc, node.d)]);
@@ -220,6 +226,105 @@ export function mathElement(doc, src, display = 'inline') {
   math.appendChild(build(doc, tree));
   math.setAttribute('alttext', src);
   return math;
+}
+
+// ---- Line breaks ------------------------------------------------------------------------------
+// MathML Core lays a formula out on one line, however long: a substituted GMST series is four
+// phone screens wide. breakChunks cuts a formula where a long line may break, as TeX lets an
+// in-line formula break after a binary operation or a relation (TeXbook, chapter 14); here the
+// cut comes before the operator, where a displayed equation's continuation line begins (TeXbook,
+// chapter 19), and also after a comma and between the factors of a product. It looks through
+// groups ({…}, \left…\right) and parentheses, so a sum inside parentheses breaks too; fractions,
+// roots and scripts stay whole. mathChunks sets each piece as its own <math>, for a box that
+// wraps them (the page shows it on a phone, beside the whole formula kept for screen readers).
+
+const BREAK_BEFORE = new Set(['+', '−', '±', '∓', '=', '≈', '≠', '≤', '≥', '<', '>', '×', '⋅', '/']);
+const COMMAS = new Set([',', ';']);
+// Widths in characters, roughly (chars): a phone's line holds some 26 to 32 of the page's math at
+// 390 px. A formula of up to WHOLE fits and is not cut. A fraction or a square root wider than
+// ATOM is written in line so that it can break: a/b as (a)/(b), √x as (x)^(1/2), as TeX's in-line
+// style writes a fraction with a solidus (TeXbook, chapter 17).
+const WHOLE = 24, ATOM = 22;
+
+/** A formula's width in characters, roughly: a fraction as wide as its wider part, scripts at
+ *  70%, a space around each binary operator. */
+function chars(n) {
+  switch (n.t) {
+    case 'row': return n.c.reduce((w, c) => w + chars(c) + (isMo(c, BINARY) ? 1 : 0), 0);
+    case 'mi': case 'mn': case 'mtext': return n.v.length;
+    case 'mspace': return 0.3;
+    case 'frac': return Math.max(chars(n.n), chars(n.d)) + 0.5;
+    case 'sqrt': return chars(n.b) + 1;
+    case 'scripts': return chars(n.b) + 0.7 * Math.max(n.sub ? chars(n.sub) : 0, n.sup ? chars(n.sup) : 0);
+    case 'accent': return chars(n.b);
+    case 'box': return chars(n.b) + 1;
+    default: return 1;
+  }
+}
+
+/** The formula's items in pieces: [{ items, op, fn }], op when the piece begins with a binary
+ *  operator or relation, fn when with a function name. One piece when there is nowhere to break. */
+export function breakChunks(tree) {
+  const items = [];
+  const mo = (v) => ({ t: 'mo', v, still: OPENERS.has(v) || CLOSERS.has(v) });
+  const grouped = (n) => { if (atomic(n)) walk(n); else { items.push(mo('(')); walk(n); items.push(mo(')')); } };
+  function walk(n) {
+    if (n.t === 'row') n.c.forEach(walk);
+    else if (n.t === 'frac' && chars(n) > ATOM) { grouped(n.n); items.push(mo('/')); grouped(n.d); }
+    else if (n.t === 'sqrt' && !n.index && chars(n) > ATOM) {
+      items.push(mo('('));
+      walk(n.b);
+      items.push({ t: 'scripts', b: mo(')'), sup: { t: 'frac', n: { t: 'mn', v: '1' }, d: { t: 'mn', v: '2' } } });
+    // Parentheses at their normal size: cut in two, each would stretch to its own line's height.
+    } else if (isMo(n, OPENERS) || isMo(n, CLOSERS) || n.fence) items.push({ ...n, fence: false, still: true });
+    else items.push(n);
+  }
+  walk(tree);
+  const pieces = [];
+  let cur = null;
+  let prev = null;   // the last item other than a space
+  for (const it of items) {
+    // After an operand (not at the start, not after an operator or an opening parenthesis).
+    const afterOperand = prev && !(isMo(prev) && !CLOSERS.has(prev.v)) && !isFn(prev);
+    const op = isMo(it, BREAK_BEFORE) && afterOperand;
+    const fn = isFn(it) && afterOperand;
+    // Between the factors of a product written without a sign: before a parenthesis that follows
+    // a number, a root or another parenthesis (not a name's argument, as in R_3(−Ω)), and before
+    // a factor that follows a parenthesis.
+    const closer = (n) => isMo(n, CLOSERS) || (n.t === 'scripts' && isMo(n.b, CLOSERS));   // ")" or ")²"
+    const product = afterOperand && !op && !fn && it.t !== 'mspace' && !closer(it) && (!isMo(it) || OPENERS.has(it.v)) &&
+      (isMo(it, OPENERS) ? !(prev.t === 'mi' || (prev.t === 'scripts' && prev.b.t === 'mi')) : closer(prev));
+    // And after a comma, as between a vector's components.
+    const comma = isMo(prev, COMMAS) && it.t !== 'mspace';
+    if (!cur || op || fn || comma || product) { cur = { items: [], op, fn, comma }; pieces.push(cur); }
+    cur.items.push(it);
+    if (it.t !== 'mspace') prev = it;
+  }
+  return pieces;
+}
+
+/** The formula in pieces, each a <math> element (class "fn" when it begins with a function name,
+ *  "comma" after a comma: each wants the space the whole formula puts there); null when it fits a
+ *  phone's line, does not parse or has nowhere to break. */
+export function mathChunks(doc, src) {
+  let pieces;
+  try {
+    const tree = parseTex(src);
+    if (chars(tree) <= WHOLE) return null;
+    pieces = breakChunks(tree);
+  } catch {
+    return null;
+  }
+  if (pieces.length < 2) return null;
+  return pieces.map(({ items, op, fn, comma }) => {
+    const math = doc.createElementNS(NS, 'math');
+    const body = build(doc, { t: 'row', c: items });
+    // An operator first in its <math> would be set as a prefix sign (no space after it).
+    if (op) (body.localName === 'mrow' ? body.firstChild : body).setAttribute('form', 'infix');
+    if (fn || comma) math.setAttribute('class', fn ? 'fn' : 'comma');
+    math.appendChild(body);
+    return math;
+  });
 }
 
 // ---- Plain text -------------------------------------------------------------------------------

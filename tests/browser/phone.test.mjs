@@ -175,3 +175,41 @@ test('on a phone every example value shows whole in its box', async () => {
   assert.deepEqual(p.problems, []);
   await p.close();
 });
+
+test('on a phone every worked solution’s formula wraps to the screen; a screen reader and a desktop get the whole formula', async () => {
+  // MathML sets a formula on one line: the GMST substitution was 1,352 px wide, orbit.moid's
+  // 994. web/tex.mjs cuts a long one into pieces that wrap (mathChunks).
+  const p = await openPage(env, env.url, PHONE);
+  const { page } = p;
+  await ready(page);
+  await page.evaluate(() => { for (const d of document.querySelectorAll('details.work')) d.open = true; });
+  await frames(page);
+  const got = await page.evaluate(() => {
+    const boxes = [...document.querySelectorAll('li.step .formula, li.step .substituted')];
+    const wide = boxes.filter((b) => b.scrollWidth > b.clientWidth).map((b) => `${b.closest('[data-problem]').dataset.problem}: ${b.scrollWidth - b.clientWidth} px, ${b.querySelector('math')?.getAttribute('alttext')}`);
+    const chunked = boxes.filter((b) => b.classList.contains('chunked'));
+    // The pieces are hidden from screen readers; the whole formula is there, one <math>, unseen.
+    const bad = chunked.filter((b) => b.querySelector('.chunks').getAttribute('aria-hidden') !== 'true' || b.querySelectorAll(':scope > math').length !== 1);
+    const gmst = document.querySelector('[data-problem="time.gmst"] li.step:nth-child(3) .substituted');
+    const lines = new Set([...gmst.querySelectorAll('.chunks > math')].map((m) => Math.round(m.getBoundingClientRect().top)));
+    return { boxes: boxes.length, wide, chunked: chunked.length, bad: bad.length, gmstLines: lines.size, gmstWhole: gmst.querySelector(':scope > math').getAttribute('alttext') };
+  });
+  assert.ok(got.boxes >= 150, `${got.boxes} formulas`);
+  assert.deepEqual(got.wide, []);
+  assert.ok(got.chunked >= 20, `${got.chunked} formulas in pieces`);
+  assert.equal(got.bad, 0);
+  assert.ok(got.gmstLines >= 5, `the GMST substitution on ${got.gmstLines} lines`);
+  assert.match(got.gmstWhole, /^= \\left\(67310\.54841/);
+  const snapshot = await page.locator('[data-problem="time.gmst"] li.step:nth-child(3) .substituted').ariaSnapshot();
+  assert.equal((snapshot.match(/- math/g) ?? []).length, 1, snapshot);
+  assert.deepEqual(p.problems, []);
+  await p.close();
+  // A desktop shows the whole formula and no pieces.
+  const d = await openPage(env, env.url);
+  await ready(d.page);
+  const box = d.page.locator('[data-problem="time.gmst"] li.step:nth-child(3) .substituted');
+  await d.page.locator('[data-problem="time.gmst"] details.work > summary').click();
+  assert.equal(await box.locator('.chunks').isVisible(), false);
+  assert.equal(await box.locator(':scope > math').evaluate((m) => m.getBoundingClientRect().width > 600), true);
+  await d.close();
+});

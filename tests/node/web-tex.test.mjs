@@ -1,13 +1,15 @@
 // Unit tests of web/tex.mjs: the TeX subset parser and the MathML it builds (on a tiny fake DOM).
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { parseTex, mathElement, texToText } from '../../web/tex.mjs';
+import { parseTex, mathElement, mathChunks, breakChunks, texToText } from '../../web/tex.mjs';
 
 // Enough of a Document for mathElement: elements that serialise to markup for comparison.
 const fakeDoc = {
   createElementNS(ns, tag) {
     return {
       tag, ns, attrs: [], kids: [], text: '',
+      get localName() { return this.tag; },
+      get firstChild() { return this.kids[0] ?? null; },
       setAttribute(k, v) { this.attrs.push(`${k}="${v}"`); },
       appendChild(k) { this.kids.push(k); return k; },
       set textContent(t) { this.text = t; },
@@ -78,4 +80,45 @@ test('texToText groups function arguments and fractions as the layout does', () 
   assert.equal(texToText('\\frac{a}{b}^2'), '(a/b)²');
   assert.equal(texToText('\\frac{a}{b}'), 'a/b');
   assert.equal(texToText('\\frac{'), 'frac{', 'outside the subset: the source without backslashes');
+});
+
+// The pieces a long formula breaks into on a phone (breakChunks, mathChunks): each piece as its
+// tokens, "^" for a script and "frac" for a fraction left whole.
+const tokens = (n) => (n.t === 'mo' || n.t === 'mi' || n.t === 'mn' ? n.v : n.t === 'scripts' ? `${tokens(n.b)}^` : n.t === 'mspace' ? '' : n.t);
+const pieces = (src) => breakChunks(parseTex(src)).map((p) => p.items.map(tokens).filter(Boolean).join(' '));
+
+test('a long formula breaks before its operators and relations, after commas, between factors', () => {
+  // Before + − = ×, inside parentheses too, and before a function name that multiplies.
+  assert.deepEqual(pieces('a + b(c + d) - e'), ['a', '+ b ( c', '+ d )', '− e']);
+  assert.deepEqual(pieces('x_1 = r_1 (\\cos\\Omega_1 \\cos(\\omega_1+\\nu_1) - \\sin \\Omega_1)'),
+    ['x^', '= r^ ( cos Ω^', 'cos ( ω^', '+ ν^ )', '− sin Ω^ )']);
+  // A sign after "(" or an operator is a prefix: no break there.
+  assert.deepEqual(pieces('= 3 \\times (-0.5) - (-2)'), ['= 3', '× ( − 0.5 )', '− ( − 2 )']);
+  // A vector's components; a number times a parenthesis, but not a name's argument R_3(−Ω).
+  assert.deepEqual(pieces('= 7.5\\,(-0.99,\\; 0.79,\\; 0)'), ['= 7.5', '( − 0.99 ,', '0.79 ,', '0 )']);
+  assert.deepEqual(pieces('[R_3(-\\Omega) R_1(-i)]_x'), ['[ R^ ( − Ω )', 'R^ ( − i ) ]^']);
+  // A long fraction or root is written in line to break; a short one stays whole.
+  assert.deepEqual(pieces('= \\frac{-33300000}{11375.85162 \\times 16383.22313}'), ['= ( − 33300000 )', '/ ( 11375.85162', '× 16383.22313 )']);
+  assert.deepEqual(pieces('= \\sqrt{(-0.4074404856)^2 + 7.783155375^2 + 1}'), ['= ( ( − 0.4074404856 )^', '+ 7.783155375^', '+ 1 )^']);
+  assert.deepEqual(pieces('v = \\sqrt{\\frac{\\mu}{r}} + 1'), ['v', '= sqrt', '+ 1']);
+});
+
+test('mathChunks: null for a formula that fits a phone; pieces as <math> with the spacing kept', () => {
+  assert.equal(mathChunks(fakeDoc, 'e = \\frac{r_a - r_p}{r_a + r_p}'), null);
+  assert.equal(mathChunks(fakeDoc, '\\frac{'), null);
+  const m = mathChunks(fakeDoc, '= (67310.54841 + 876600 \\times 3600) \\times \\cos 28.5^\\circ + 0.093104');
+  assert.deepEqual(m.map(String), [
+    '<math><mrow><mo>=</mo><mo stretchy="false">(</mo><mn>67310.54841</mn></mrow></math>',
+    '<math><mrow><mo form="infix">+</mo><mn>876600</mn></mrow></math>',
+    '<math><mrow><mo form="infix">×</mo><mn>3600</mn><mo stretchy="false">)</mo></mrow></math>',
+    '<math><mrow><mo form="infix">×</mo><mspace width="0.1667em"></mspace><mi>cos</mi><mo rspace="0.1667em">\u2061</mo><msup><mn>28.5</mn><mo>∘</mo></msup></mrow></math>',
+    '<math><mrow><mo form="infix">+</mo><mn>0.093104</mn></mrow></math>',
+  ]);
+  // A piece that begins with a function name wants the thin space before it.
+  assert.deepEqual(mathChunks(fakeDoc, '= 150951043.4 \\sin(282.9376819^\\circ + 123.5614691^\\circ)').map((e) => e.attrs.join(' ')), ['', 'class="fn"', '']);
+});
+
+test('a sign after an opening parenthesis or an operator is set as a prefix', () => {
+  assert.equal(ml('3 \\times (-0.5)'), '<mrow><mn>3</mn><mo>×</mo><mo>(</mo><mo form="prefix">−</mo><mn>0.5</mn><mo>)</mo></mrow>');
+  assert.equal(ml('a - b'), '<mrow><mi>a</mi><mo>−</mo><mi>b</mi></mrow>');
 });
