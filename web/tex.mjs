@@ -234,16 +234,17 @@ export function mathElement(doc, src, display = 'inline') {
 // in-line formula break after a binary operation or a relation (TeXbook, chapter 14); here the
 // cut comes before the operator, where a displayed equation's continuation line begins (TeXbook,
 // chapter 19), and also after a comma and between the factors of a product. It looks through
-// groups ({…}, \left…\right) and parentheses, so a sum inside parentheses breaks too; fractions,
-// roots and scripts stay whole. mathChunks sets each piece as its own <math>, for a box that
-// wraps them (the page shows it on a phone, beside the whole formula kept for screen readers).
+// groups ({…}, \left…\right) and parentheses, so a sum inside parentheses breaks too; scripts
+// stay whole, and so do fractions and roots unless they are long. mathChunks sets each piece as
+// its own <math>, for a box that wraps them (the page shows it on a phone, beside the whole
+// formula kept for screen readers).
 
 const BREAK_BEFORE = new Set(['+', '−', '±', '∓', '=', '≈', '≠', '≤', '≥', '<', '>', '×', '⋅', '/']);
 const COMMAS = new Set([',', ';']);
 // Widths in characters, roughly (chars): a phone's line holds some 26 to 32 of the page's math at
 // 390 px. A formula of up to WHOLE fits and is not cut. A fraction or a square root wider than
-// ATOM is written in line so that it can break: a/b as (a)/(b), √x as (x)^(1/2), as TeX's in-line
-// style writes a fraction with a solidus (TeXbook, chapter 17).
+// ATOM is written in line so that it can break: a/b as (a)/(b), √x as (x)^(1/2), the solidus
+// form of a fraction in a line of text.
 const WHOLE = 24, ATOM = 22;
 
 /** A formula's width in characters, roughly: a fraction as wide as its wider part, scripts at
@@ -262,8 +263,9 @@ function chars(n) {
   }
 }
 
-/** The formula's items in pieces: [{ items, op, fn }], op when the piece begins with a binary
- *  operator or relation, fn when with a function name. One piece when there is nowhere to break. */
+/** The formula's items in pieces: [{ items, op, fn, comma }], op when the piece begins with a
+ *  binary operator or relation, fn when with a function name, comma when it follows a comma.
+ *  One piece when there is nowhere to break. */
 export function breakChunks(tree) {
   const items = [];
   const mo = (v) => ({ t: 'mo', v, still: OPENERS.has(v) || CLOSERS.has(v) });
@@ -280,6 +282,7 @@ export function breakChunks(tree) {
     else items.push(n);
   }
   walk(tree);
+  const closer = (n) => isMo(n, CLOSERS) || (n.t === 'scripts' && isMo(n.b, CLOSERS));   // ")" or ")²"
   const pieces = [];
   let cur = null;
   let prev = null;   // the last item other than a space
@@ -291,7 +294,6 @@ export function breakChunks(tree) {
     // Between the factors of a product written without a sign: before a parenthesis that follows
     // a number, a root or another parenthesis (not a name's argument, as in R_3(−Ω)), and before
     // a factor that follows a parenthesis.
-    const closer = (n) => isMo(n, CLOSERS) || (n.t === 'scripts' && isMo(n.b, CLOSERS));   // ")" or ")²"
     const product = afterOperand && !op && !fn && it.t !== 'mspace' && !closer(it) && (!isMo(it) || OPENERS.has(it.v)) &&
       (isMo(it, OPENERS) ? !(prev.t === 'mi' || (prev.t === 'scripts' && prev.b.t === 'mi')) : closer(prev));
     // And after a comma, as between a vector's components.
