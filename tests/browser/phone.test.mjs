@@ -213,3 +213,33 @@ test('on a phone every worked solution’s formula wraps to the screen; a screen
   assert.equal(await box.locator(':scope > math').evaluate((m) => m.getBoundingClientRect().width > 600), true);
   await d.close();
 });
+
+test('on a phone a wide data table keeps its row names and caption in view as it scrolls sideways', async () => {
+  const p = await openPage(env, env.url, PHONE);
+  const { page } = p;
+  await ready(page);
+  const got = await page.locator('table.data').evaluateAll(async (tables) => {
+    const frame = () => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+    const out = [];
+    for (const t of tables) {
+      const box = t.closest('.scroll');
+      if (!box || box.scrollWidth <= box.clientWidth + 1 || !t.tBodies[0].rows.length) continue;
+      box.scrollLeft = box.scrollWidth;
+      await frame();
+      const left = box.getBoundingClientRect().left;
+      const name = t.tBodies[0].rows[0].cells[0], head = t.tHead.rows[0].cells[0];
+      out.push({ table: t.dataset.table, scrolled: box.scrollLeft, name: name.getBoundingClientRect().left - left, head: head.getBoundingClientRect().left - left,
+        caption: t.caption.getBoundingClientRect().left - left, opaque: getComputedStyle(name).backgroundColor !== 'rgba(0, 0, 0, 0)' });
+      box.scrollLeft = 0;
+    }
+    return out;
+  });
+  assert.ok(got.some((t) => t.table === 'launch-sites'), JSON.stringify(got));
+  for (const t of got) {
+    assert.ok(t.scrolled > 50, `${t.table} did not scroll`);
+    for (const k of ['name', 'head', 'caption']) assert.ok(Math.abs(t[k]) <= 2, `${t.table}: its ${k} is ${t[k]} px from the box's left edge`);
+    assert.ok(t.opaque, `${t.table}: the numbers show through its row names`);
+  }
+  assert.deepEqual(p.problems, []);
+  await p.close();
+});
