@@ -92,7 +92,7 @@ export function createWindowPlot(source) {
     err.hidden = !error;
     const range = src?.site && Number.isFinite(src.site.az_min_deg) ? `${src.site.name} allows azimuths ${f(src.site.az_min_deg)}° to ${f(src.site.az_max_deg)}°. ` : 'No allowed azimuth range is known for this site. ';
     plot.describe(h('p', {
-      text: info ? `Launch windows from ${info.date}: ${range}` + wins.map((x) => `${x.dir}bound ${x.time}, azimuth ${f(x.az)}° (ground ${f(x.azRot)}°)${x.ok ? '' : ', forbidden'}`).join('; ') + '.'
+      text: info ? `Launch windows from ${info.date}: ${range}` + wins.map((x, k) => `${k ? x.dir : x.dir[0].toUpperCase() + x.dir.slice(1)}bound ${x.time}, azimuth ${f(x.az)}° (ground ${f(x.azRot)}°)${x.ok ? '' : ', forbidden'}`).join('; ') + '.'
         : `No launch windows: ${error ?? 'nothing computed yet'}.`,
     }));
     plot.request();

@@ -39,12 +39,13 @@ test('Cape to 51.6°: two windows, the timeline, the ground track from the site,
   assert.ok(tl.n > tl.total * 0.01, `timeline ink ${tl.n}`);
   const text = await alt(page, 'window');
   const hms = (t) => new Date(Date.parse('2025-06-01T00:00:00Z') + Math.round(t) * 1000).toISOString().slice(11, 19);
-  assert.match(text, new RegExp(`northbound 2025-06-01 ${hms(o.t_asc_s)} UTC, azimuth ${o.az_asc_deg.toFixed(2)}°`));
-  assert.match(text, new RegExp(`southbound 2025-06-01 ${hms(o.t_desc_s)} UTC, azimuth ${o.az_desc_deg.toFixed(2)}°`));
+  assert.match(text, new RegExp(`[Nn]orthbound 2025-06-01 ${hms(o.t_asc_s)} UTC, azimuth ${o.az_asc_deg.toFixed(2)}°`));
+  assert.match(text, new RegExp(`[Ss]outhbound 2025-06-01 ${hms(o.t_desc_s)} UTC, azimuth ${o.az_desc_deg.toFixed(2)}°`));
   assert.ok(o.az_desc_rot_deg > 120 && o.az_asc_rot_deg > 35 && o.az_asc_rot_deg < 120);
-  assert.equal((text.match(/southbound[^;]*forbidden/g) ?? []).length, 4, text);
-  assert.equal((text.match(/northbound[^;]*forbidden/g) ?? []).length, 0);
-  assert.match(text, /allows azimuths 35\.00° to 120\.00°/);
+  assert.equal((text.match(/southbound[^;]*forbidden/gi) ?? []).length, 4, text);
+  assert.equal((text.match(/northbound[^;]*forbidden/gi) ?? []).length, 0);
+  // The list is a new sentence: it starts with a capital.
+  assert.match(text, /allows azimuths 35\.00° to 120\.00°\. (North|South)bound 2025-06-01 /);
 
   // Fly the northbound window: the initial conditions take its instant and ground azimuth, and the
   // ground track starts at the Cape; its readout there says t = 0 and the site's coordinates.
