@@ -9,22 +9,18 @@
 #include <Eigen/Geometry>
 
 #include "angles.hpp"
+#include "literals.hpp"
 
 namespace apsis {
 namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
-// The kernel's constants, which the wasm build reads from memory. V8 builds a double constant in
-// two or three instructions (its bits moved through a general register, or a register of ones
-// shifted), where g++ reads one from memory as the operand of the multiplication or comparison
-// itself; in this latency-bound kernel that made the wasm batch 5% slower (same-process A/B over
-// the bench's 20,000 geometries, min of 15 rounds). Read through a pointer that the optimiser
-// cannot see through (an empty asm statement), they stay loads, and V8 folds each load into its
-// operation. Natively literals() is the constant itself and the code is the same as with
-// literals. The values are the literals' to the bit (sqrt06 and sqrt14 are std::sqrt(0.6) and
-// std::sqrt(1.4), ln2 is std::log(2.0)), so wasm results are those of before. Off the solve's
-// path (the series, xAtTmin for revs >= 1) the literals stay.
+// The solve's constants, which the wasm build reads from memory (core/literals.hpp: with them as
+// literals the wasm batch took 5% longer, same-process A/B over the bench's 20,000 geometries,
+// min of 15 rounds). The values are the literals' to the bit (sqrt06 and sqrt14 are
+// std::sqrt(0.6) and std::sqrt(1.4), ln2 is std::log(2.0)), so the results are those of before.
+// Off the solve's path (the series, xAtTmin for revs >= 1) the literals stay.
 struct Literals {
   double one = 1.0, two = 2.0, three = 3.0, four = 4.0, five = 5.0, six = 6.0, seven = 7.0, eight = 8.0;
   double half = 0.5, sixth = 1.0 / 6.0, twoThirds = 2.0 / 3.0, fourThirds = 4.0 / 3.0, twoAndHalf = 2.5;
@@ -35,16 +31,7 @@ struct Literals {
   double starter[4] = {1.5707288, -0.2121144, 0.0742610, -0.0187293};
 };
 constexpr Literals kLiterals{};
-
-[[gnu::always_inline]] inline const Literals& literals() {
-#ifdef __wasm__
-  const Literals* p = &kLiterals;
-  __asm__("" : "+r"(p));
-  return *p;
-#else
-  return kLiterals;
-#endif
-}
+[[gnu::always_inline]] inline const Literals& literals() { return inMemory(kLiterals); }
 
 double yOf(double x, double lambda) {
   const Literals& L = literals();
