@@ -3,7 +3,7 @@
 // shown comes from calc.solve; the page only converts units with calc.units() factors.
 import { h, replaceKids, selectOf, newId, copyText, flash } from './dom.mjs';
 import { formatNumber, fullPrecision, iterationCell, parseNumber, prettyUnit, shorten } from './format.mjs';
-import { mathElement, mathChunks } from './tex.mjs';
+import { mathElement, mathWithPieces } from './tex.mjs';
 
 /** Inputs every problem takes, shown folded under "Constants and overrides". */
 export const COMMON_INPUTS = new Set(['constants', 'body', 'mu_km3s2', 'radius_km', 'site_radius_km', 'omega_rads']);
@@ -516,11 +516,10 @@ function stepItem(step, spec, row) {
   const num = formatNumber(step.value, { digits: out?.digits }), u = step.unit ? ` ${prettyUnit(step.unit)}` : '';
   const math = (src, cls) => {
     if (!src) return null;
-    const m = mathElement(document, src);
+    const { math: m, pieces } = mathWithPieces(document, src);
     if (!m) return h('div', { class: cls }, h('code', { text: src }));
-    // On a phone the formula shows in pieces that wrap (web/tex.mjs, mathChunks; web/style.css);
-    // the whole one stays, unseen there, for screen readers.
-    const pieces = mathChunks(document, src);
+    // On a phone the formula shows in pieces that wrap (web/tex.mjs; web/style.css); the whole
+    // one stays, unseen there, for screen readers.
     return h('div', { class: pieces ? `${cls} chunked` : cls }, m, pieces ? h('span', { class: 'chunks', 'aria-hidden': 'true' }, pieces) : null);
   };
   return h('li', { class: 'step' },

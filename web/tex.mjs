@@ -213,6 +213,14 @@ function build(doc, node) {
 }
 
 
+function wholeMath(doc, tree, src, display) {
+  const math = doc.createElementNS(NS, 'math');
+  math.setAttribute('display', display);
+  math.appendChild(build(doc, tree));
+  math.setAttribute('alttext', src);
+  return math;
+}
+
 /** A <math> element for the formula, or null when it is not in the subset (show the text then). */
 export function mathElement(doc, src, display = 'inline') {
   let tree;
@@ -221,11 +229,7 @@ export function mathElement(doc, src, display = 'inline') {
   } catch {
     return null;
   }
-  const math = doc.createElementNS(NS, 'math');
-  math.setAttribute('display', display);
-  math.appendChild(build(doc, tree));
-  math.setAttribute('alttext', src);
-  return math;
+  return wholeMath(doc, tree, src, display);
 }
 
 // ---- Line breaks ------------------------------------------------------------------------------
@@ -235,7 +239,7 @@ export function mathElement(doc, src, display = 'inline') {
 // cut comes before the operator, where a displayed equation's continuation line begins (TeXbook,
 // chapter 19), and also after a comma and between the factors of a product. It looks through
 // groups ({…}, \left…\right) and parentheses, so a sum inside parentheses breaks too; scripts
-// stay whole, and so do fractions and roots unless they are long. mathChunks sets each piece as
+// stay whole, and so do fractions and roots unless they are long. mathWithPieces sets each piece as
 // its own <math>, for a box that wraps them (the page shows it on a phone, beside the whole
 // formula kept for screen readers).
 
@@ -305,28 +309,29 @@ export function breakChunks(tree) {
   return pieces;
 }
 
-/** The formula in pieces, each a <math> element (class "fn" when it begins with a function name,
- *  "comma" after a comma: each wants the space the whole formula puts there); null when it fits a
- *  phone's line, does not parse or has nowhere to break. */
-export function mathChunks(doc, src) {
-  let pieces;
+/** The formula as a <math> element (mathElement's) and, from the same parse, in pieces: each a
+ *  <math> element (class "fn" when it begins with a function name, "comma" after a comma: each
+ *  wants the space the whole formula puts there). pieces is null when the formula fits a phone's
+ *  line or has nowhere to break; both are null when it is not in the subset. */
+export function mathWithPieces(doc, src) {
+  let tree;
   try {
-    const tree = parseTex(src);
-    if (chars(tree) <= WHOLE) return null;
-    pieces = breakChunks(tree);
+    tree = parseTex(src);
   } catch {
-    return null;
+    return { math: null, pieces: null };
   }
-  if (pieces.length < 2) return null;
-  return pieces.map(({ items, op, fn, comma }) => {
-    const math = doc.createElementNS(NS, 'math');
+  const math = wholeMath(doc, tree, src, 'inline');
+  const pieces = chars(tree) > WHOLE ? breakChunks(tree) : [];
+  if (pieces.length < 2) return { math, pieces: null };
+  return { math, pieces: pieces.map(({ items, op, fn, comma }) => {
+    const piece = doc.createElementNS(NS, 'math');
     const body = build(doc, { t: 'row', c: items });
     // An operator first in its <math> would be set as a prefix sign (no space after it).
     if (op) (body.localName === 'mrow' ? body.firstChild : body).setAttribute('form', 'infix');
-    if (fn || comma) math.setAttribute('class', fn ? 'fn' : 'comma');
-    math.appendChild(body);
-    return math;
-  });
+    if (fn || comma) piece.setAttribute('class', fn ? 'fn' : 'comma');
+    piece.appendChild(body);
+    return piece;
+  }) };
 }
 
 // ---- Plain text -------------------------------------------------------------------------------

@@ -1,7 +1,7 @@
 // Unit tests of web/tex.mjs: the TeX subset parser and the MathML it builds (on a tiny fake DOM).
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { parseTex, mathElement, mathChunks, breakChunks, texToText } from '../../web/tex.mjs';
+import { parseTex, mathElement, mathWithPieces, breakChunks, texToText } from '../../web/tex.mjs';
 
 // Enough of a Document for mathElement: elements that serialise to markup for comparison.
 const fakeDoc = {
@@ -82,7 +82,7 @@ test('texToText groups function arguments and fractions as the layout does', () 
   assert.equal(texToText('\\frac{'), 'frac{', 'outside the subset: the source without backslashes');
 });
 
-// The pieces a long formula breaks into on a phone (breakChunks, mathChunks): each piece as its
+// The pieces a long formula breaks into on a phone (breakChunks, mathWithPieces): each piece as its
 // tokens, "^" for a script and "frac" for a fraction left whole.
 const tokens = (n) => (n.t === 'mo' || n.t === 'mi' || n.t === 'mn' ? n.v : n.t === 'scripts' ? `${tokens(n.b)}^` : n.t === 'mspace' ? '' : n.t);
 const pieces = (src) => breakChunks(parseTex(src)).map((p) => p.items.map(tokens).filter(Boolean).join(' '));
@@ -103,10 +103,12 @@ test('a long formula breaks before its operators and relations, after commas, be
   assert.deepEqual(pieces('v = \\sqrt{\\frac{\\mu}{r}} + 1'), ['v', '= sqrt', '+ 1']);
 });
 
-test('mathChunks: null for a formula that fits a phone; pieces as <math> with the spacing kept', () => {
-  assert.equal(mathChunks(fakeDoc, 'e = \\frac{r_a - r_p}{r_a + r_p}'), null);
-  assert.equal(mathChunks(fakeDoc, '\\frac{'), null);
-  const m = mathChunks(fakeDoc, '= (67310.54841 + 876600 \\times 3600) \\times \\cos 28.5^\\circ + 0.093104');
+const mathPieces = (doc, src) => mathWithPieces(doc, src).pieces;
+
+test('mathWithPieces: no pieces for a formula that fits a phone; pieces as <math> with the spacing kept', () => {
+  assert.equal(mathPieces(fakeDoc, 'e = \\frac{r_a - r_p}{r_a + r_p}'), null);
+  assert.equal(mathPieces(fakeDoc, '\\frac{'), null);
+  const m = mathPieces(fakeDoc, '= (67310.54841 + 876600 \\times 3600) \\times \\cos 28.5^\\circ + 0.093104');
   assert.deepEqual(m.map(String), [
     '<math><mrow><mo>=</mo><mo stretchy="false">(</mo><mn>67310.54841</mn></mrow></math>',
     '<math><mrow><mo form="infix">+</mo><mn>876600</mn></mrow></math>',
@@ -115,7 +117,7 @@ test('mathChunks: null for a formula that fits a phone; pieces as <math> with th
     '<math><mrow><mo form="infix">+</mo><mn>0.093104</mn></mrow></math>',
   ]);
   // A piece that begins with a function name wants the thin space before it.
-  assert.deepEqual(mathChunks(fakeDoc, '= 150951043.4 \\sin(282.9376819^\\circ + 123.5614691^\\circ)').map((e) => e.attrs.join(' ')), ['', 'class="fn"', '']);
+  assert.deepEqual(mathPieces(fakeDoc, '= 150951043.4 \\sin(282.9376819^\\circ + 123.5614691^\\circ)').map((e) => e.attrs.join(' ')), ['', 'class="fn"', '']);
 });
 
 test('a sign after an opening parenthesis or an operator is set as a prefix', () => {
