@@ -372,7 +372,11 @@ function createField(ctx, problemId, ins, example, say) {
       unitSelect.syncUnit = () => { shownUnit = unitSelect.value; };
     }
   }
-  const unitText = choices ? unitSelect : h('span', { class: 'unit', text: prettyUnit(ins.unit) });
+  // A field without a unit (a date, a body menu) has no unit element, and its box takes the
+  // unit's column too (class "wide", web/style.css).
+  const unit = prettyUnit(ins.unit);
+  const unitText = choices ? unitSelect : unit ? h('span', { class: 'unit', text: unit }) : null;
+  if (!unitText && ins.kind !== 'bool') input.classList.add('wide');
   const row = h('div', { class: 'field' + (ins.kind === 'bool' ? ' bool' : '') }, label, input, unitText,
     ins.help ? h('small', { class: 'help', text: say(ins.help) }) : null);
   if (ins.help) {
