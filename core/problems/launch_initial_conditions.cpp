@@ -19,7 +19,7 @@ const InRow kIn[] = {
     {"v0_kms", "Earth-relative speed V₀", "km/s", "speed", "speed relative to the rotating Earth", MIN | MAX, 0, 1e3, 0, nullptr},
     {"theta_g_deg", "Greenwich sidereal angle θ_g", "deg", "angle", "sidereal angle of Greenwich (default 0)", MIN | MAX, -kAng, kAng, 0, "time"},
     {"utc", "UTC instant", "", "text", "ISO 8601, for example 2024-03-20T03:06:00Z; sets θ_g = GMST", 0, 0, 0, 0, "time"},
-    {"dut1_s", "UT1 − UTC", "s", "time", "with utc; default 0", OPT | DEF | MIN | MAX, -1, 1, 0, nullptr},
+    {"dut1_s", "UT1 − UTC", "s", "time", "with the UTC instant; default 0", OPT | DEF | MIN | MAX, -1, 1, 0, nullptr},
 };
 // The inputs, by row.
 namespace in {

@@ -26,7 +26,7 @@ const InRow kIn[] = {
     {"M0_deg", "Mean anomaly M0 at epoch_jd", "deg", "angle", "instead of tp_jd", MIN | MAX, -kAng, kAng, 0, "phase"},
     {"epoch_jd", "Epoch of M0", "d", "none", "Julian date (TDB)", OPT | MIN | MAX, 0, 1e7, 0, nullptr},
     {"utc", "Instant", "", "text", "ISO 8601, taken as TT: 1986-04-11", 0, 0, 0, 0, "instant"},
-    {"jd", "Julian date (TDB)", "d", "none", "instead of utc", MIN | MAX, 2299160.5, 5373484.5, 0, "instant"},
+    {"jd", "Julian date (TDB)", "d", "none", "instead of the instant", MIN | MAX, 2299160.5, 5373484.5, 0, "instant"},
 };
 // The inputs, by row.
 namespace in {

@@ -11,7 +11,7 @@ namespace {
 
 const InRow kIn[] = {
     {"utc", "UTC instant", "", "text", "ISO 8601: 1992-08-20T12:14:00Z", 0, 0, 0, 0, "instant"},
-    {"jd", "Julian date (UTC)", "d", "none", "instead of utc", MIN | MAX, 2299160.5, 5373484.5, 0, "instant"},
+    {"jd", "Julian date (UTC)", "d", "none", "instead of the UTC instant", MIN | MAX, 2299160.5, 5373484.5, 0, "instant"},
     {"dut1_s", "UT1 − UTC", "s", "time", "from IERS Bulletin A; default 0", OPT | DEF | MIN | MAX, -1, 1, 0, nullptr},
     {"lon_deg", "East longitude", "deg", "angle", "for the local mean sidereal time (east positive)", OPT | MIN | MAX, -kAng, kAng, 0, nullptr},
 };
