@@ -28,3 +28,14 @@ export const loadCalc = () => createApsis();
 /** A conformance case's tolerance for one key: max(abs_by_key[k] ?? abs, rel·|expected|). */
 export const tolerance = (tol, key, expected) =>
   Math.max(tol.abs_by_key?.[key] ?? tol.abs ?? 0, (tol.rel ?? 0) * Math.abs(expected));
+
+/** A DOM for the page's modules (linkedom): document, window, Event and requestAnimationFrame
+ *  as globals, as a browser gives them. Returns the window. */
+export async function useDom() {
+  const { parseHTML } = await import('linkedom');
+  const w = parseHTML('<!doctype html><html><head></head><body></body></html>');
+  Object.assign(globalThis, { window: w, document: w.document, Event: w.Event, HTMLElement: w.HTMLElement });
+  globalThis.requestAnimationFrame ??= (f) => setTimeout(f, 0);
+  globalThis.cancelAnimationFrame ??= (t) => clearTimeout(t);
+  return w;
+}
