@@ -11,7 +11,8 @@ import { fillText, solveVariant } from '../wasm/assign.mjs';
 import { grade, toleranceFor, verdictText } from '../wasm/grade.mjs';
 import { formatNumber, parseNumber, prettyUnit } from '../wasm/format.mjs';
 import { h, newId, selectOf } from './dom.mjs';
-import { stepItem, symbolsBox, unitChoices } from './form.mjs';
+import { unitChoices } from './form.mjs';
+import { stepItem, symbolsBox } from './panelwork.mjs';
 
 const unitLabel = (u) => (u === 'deg' ? '°' : prettyUnit(u));
 

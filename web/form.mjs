@@ -2,11 +2,13 @@
 // output table with copy buttons, the core's warnings and the worked solution. Every number
 // shown comes from calc.solve; the page only converts units with calc.units() factors.
 import { h, replaceKids, selectOf, lazySelectOf, newId, copyText, flash } from './dom.mjs';
-import { formatNumber, fullPrecision, iterationCell, parseNumber, prettyUnit, shorten } from '../wasm/format.mjs';
-import { mathElement, mathWithPieces } from '../wasm/tex.mjs';
+import { formatNumber, fullPrecision, parseNumber, prettyUnit, shorten } from '../wasm/format.mjs';
 import { grade, verdictText } from '../wasm/grade.mjs';
-import { inWords, mid } from './words.mjs';
-import { toCSV, toMarkdown, toLatex } from './export.mjs';
+import { inWords } from './words.mjs';
+import { readInputs, inputPairs } from './panelinputs.mjs';
+import { shownValues, yearText, describeConstants } from './panelresults.mjs';
+import { copyBar } from './copybar.mjs';
+import { createWork } from './panelwork.mjs';
 
 /** Inputs every problem takes, shown folded under "Constants and overrides". */
 export const COMMON_INPUTS = new Set(['constants', 'body', 'mu_km3s2', 'radius_km', 'site_radius_km', 'omega_rads']);
@@ -34,16 +36,6 @@ function initialText(spec, example) {
   return v === undefined ? '' : String(v);
 }
 
-/** Inputs that are two ways of giving one value (a group of two in the schema, such as r1_km
- *  and alt1_km): key → the other key. */
-function pairsOf(spec) {
-  const groups = new Map();
-  for (const i of spec.inputs) if (i.group && i.group !== 'common') groups.set(i.group, [...(groups.get(i.group) ?? []), i.key]);
-  const out = new Map();
-  for (const keys of groups.values()) if (keys.length === 2) { out.set(keys[0], keys[1]); out.set(keys[1], keys[0]); }
-  return out;
-}
-
 /** Creates the panel for `spec`. ctx: { calc, units, onChange(), onUnit(dimension, unit, id), addOrbit?, onSolved?(id, result, inputs),
  *  choiceLabel?(key, choice) }. */
 export function createPanel(ctx, spec) {
@@ -69,39 +61,18 @@ export function createPanel(ctx, spec) {
 
   const outputRows = new Map();
   const tbody = h('tbody', { role: 'rowgroup' });
-  // Copying gives what the table shows (1855.29), or every digit when this box is ticked.
-  const fullBox = h('input', { type: 'checkbox', 'data-full-precision': '', 'aria-label': 'Copy at full precision' });
-  const full = () => fullBox.checked;
+  // The copy bar (web/copybar.mjs): the rows on screen, once the inputs have no error.
+  const copy = copyBar(spec.title, () => [...outputRows.values()].filter((r) => !r.tr.hidden).map((r) => r.exportRow()), () => lastOk && !lastError);
   for (const out of spec.outputs) {
-    const row = createOutputRow(ctx, out, () => render(), full);
+    const row = createOutputRow(ctx, out, () => render(), copy.full);
     outputRows.set(out.key, row);
     tbody.appendChild(row.tr);
   }
   const titleId = newId('title', id);
   const warnings = h('ul', { class: 'warnings', 'aria-live': 'polite' });
   const used = h('p', { class: 'used' });
-  const work = h('ol', { class: 'steps' });
-  const symbols = symbolsBox();
-  // The worked solution is built only while it is open (it is most of a panel's DOM).
-  const workBox = h('details', { class: 'work', ontoggle: () => renderWork() }, h('summary', { text: 'Show the work' }), work, symbols.el);
-  let workFor = null, workUnits = '';
-  /** Empties the worked solution and its symbols; it is built again when next wanted. */
-  function forgetWork() { workFor = null; replaceKids(work); symbols.show(ctx.calc, []); }
-  function renderWork(ahead = false) {
-    // Rebuilt for a new result or a new unit of an output (each step's value is shown in it).
-    const u = [...outputRows.values()].map((r) => r.unitSelect?.value).join();
-    if (!workBox.open && !ahead) {
-      // Work built ahead while closed (the first view's, written into the HTML) goes once it is
-      // out of date, and is built again when opened.
-      if (workFor && (workFor !== lastOk || workUnits !== u)) forgetWork();
-      return;
-    }
-    if (!lastOk || (workFor === lastOk && workUnits === u)) return;
-    workFor = lastOk;
-    workUnits = u;
-    replaceKids(work, (lastOk.steps ?? []).map((s) => stepItem(s, spec, outputRows.get(s.output))));
-    symbols.show(ctx.calc, lastOk.steps);
-  }
+  // The worked solution (web/panelwork.mjs).
+  const work = createWork(ctx.calc, spec, outputRows, () => lastOk);
   const yearNote = h('p', { class: 'year-note', hidden: true });
   const staleNote = h('span', { class: 'stale-note', hidden: true, text: ' — out of date until the inputs are fixed' });
   // Explicit table roles: a phone lays the rows out as grids (web/style.css), and a browser may
@@ -114,22 +85,7 @@ export function createPanel(ctx, spec) {
       tbody),
     h('p', { class: 'ex-only ex-note', text: `Exercise: the results are hidden. Type your answer beside a quantity, in the unit shown: it is right within ${(ctx.tolerance ?? 0.005) * 100}% of the computed value. “Show the work” reveals the solution.` }),
     h('p', { class: 'ex-only' }, h('button', { type: 'button', class: 'small', 'data-check': '', text: 'Check my answers', onclick: () => { for (const row of outputRows.values()) row.check(true); } })),
-    copyBar(), yearNote, warnings, used, workBox);
-
-  /** The results as one table (web/export.mjs: CSV, Markdown, LaTeX), the rows on screen. */
-  function copyBar() {
-    const model = () => ({
-      columns: [{ label: 'Quantity' }, { label: 'Value', numeric: true }, { label: 'Unit' }],
-      rows: [...outputRows.values()].filter((r) => !r.tr.hidden).map((r) => r.exportRow()),
-    });
-    return h('div', { class: 'toolbar noprint copy-results', role: 'toolbar', 'aria-label': `Copy the results of ${spec.title}` },
-      [['CSV', toCSV], ['Markdown', toMarkdown], ['LaTeX', toLatex]].map(([fmt, fn]) => {
-        const b = h('button', { type: 'button', class: 'small', 'data-copy': fmt.toLowerCase(), text: `Copy ${fmt}`,
-          onclick: async () => flash(b, !lastOk || lastError ? 'Fix the inputs first' : (await copyText(fn(model()))) ? 'Copied' : 'Copy failed') });
-        return b;
-      }),
-      h('label', { class: 'full-precision' }, fullBox, ' full precision'));
-  }
+    copy.el, yearNote, warnings, used, work.el);
 
   const plotButton = ctx.addOrbit && spec.outputs.some((o) => o.key === 'p_km') && spec.outputs.some((o) => o.key === 'e')
     ? h('button', { type: 'button', class: 'small noprint', text: 'Draw this orbit', onclick: () => lastOk && ctx.addOrbit(spec, lastOk, collect().inputs ?? {}) })
@@ -153,15 +109,7 @@ export function createPanel(ctx, spec) {
   let lastError = null;
   let lastReport = null;   // [result, inputs] of the last solve, as onSolved was told
 
-  function collect() {
-    const inputs = {};
-    for (const [key, f] of fields) {
-      const r = f.read();
-      if (r.error) return { error: { input: key, message: r.error } };
-      if (r.value !== undefined) inputs[key] = r.value;
-    }
-    return { inputs };
-  }
+  const collect = () => readInputs(fields);
 
   function showError(error) {
     lastError = error;
@@ -215,59 +163,24 @@ export function createPanel(ctx, spec) {
 
   function render() {
     if (!lastOk) return;
-    const { outputs } = lastOk;
-    // A value nine orders below the largest of its dimension is rounding noise (an altitude of
-    // 9.09e-13 km beside radii of 6373 km) and shows as 0.
-    const scale = new Map();
-    for (const o of spec.outputs) if (typeof outputs[o.key] === 'number') scale.set(o.dimension, Math.max(scale.get(o.dimension) ?? 0, Math.abs(outputs[o.key])));
-    const seen = new Map();
-    for (const o of spec.outputs) {
-      const row = outputRows.get(o.key);
-      let v = outputs[o.key];
-      if (typeof v === 'number' && o.dimension !== 'none' && Math.abs(v) < 1e-9 * scale.get(o.dimension)) v = 0;
-      // Two outputs under one label with one value (inc_deg and the elements' i_deg) show once.
-      const label = o.label || o.key;
-      const twin = typeof v === 'number' && seen.has(label) && Math.abs(seen.get(label) - v) <= 1e-9 * Math.max(1, Math.abs(v));
-      row.show(twin ? undefined : v);
-      if (typeof v === 'number' && !seen.has(label)) seen.set(label, v);
-    }
+    for (const [key, v] of shownValues(spec.outputs, lastOk.outputs)) outputRows.get(key).show(v);
     // Which year a value in years means: the Julian year of the units list (365.25 d).
     const yr = ctx.units.time?.find((u) => u.id === 'yr');
     const inYears = yr && [...outputRows.values()].some((r) => !r.tr.hidden && r.unitSelect?.value === 'yr');
     yearNote.hidden = !inYears;
-    if (inYears) yearNote.textContent = `A year here is the Julian year: ${yr.factor / 86400} days of 86400 s. A year of 365 days gives values ${formatNumber((yr.factor / 86400 / 365 - 1) * 100, { sig: 2 })}% larger (the AAE 251 key's Halley period of 75.367 years is one).`;
+    if (inYears) yearNote.textContent = yearText(yr);
     replaceKids(warnings, (lastOk.warnings ?? []).map((w) => h('li', { text: w })));
     used.textContent = describeConstants(lastOk.constants, ctx.preset?.(), ctx.presetLabel);
-    renderWork();
+    work.render();
   }
 
-  // Typing into one of a pair (radius or altitude of a point) clears the other, and says so.
-  const pairs = pairsOf(spec);
-  const pairNote = h('p', { class: 'pair-note', role: 'status', hidden: true });
-  main.after(pairNote);
-  // What was cleared comes back when the typed one is emptied again (nothing is lost by a slip).
-  const cleared = new Map();
-  function clearPartner(key) {
-    const otherKey = pairs.get(key);
-    const other = fields.get(otherKey);
-    const mine = fields.get(key);
-    if (!other || !mine) return;
-    if (mine.text().trim() === '') {
-      if (cleared.has(otherKey) && other.text().trim() === '') other.set(cleared.get(otherKey));
-      cleared.delete(otherKey);
-      pairNote.hidden = true;
-      return;
-    }
-    if (other.text().trim() === '') return;
-    cleared.set(otherKey, other.text());
-    other.set('');
-    pairNote.textContent = `${other.spec.label || other.spec.key} was cleared: it and ${mid(mine.spec.label || mine.spec.key)} give the same thing, so the one you typed counts.`;
-    pairNote.hidden = false;
-  }
+  // Typing into one of a pair (radius or altitude of a point) clears the other, and says so
+  // (web/panelinputs.mjs).
+  const pairs = inputPairs(spec, fields);
+  main.after(pairs.note);
   function onInput(target) {
     const key = target?.dataset?.input;
-    if (key && pairs.has(key)) clearPartner(key);
-    else if (key) pairNote.hidden = true;
+    if (key) pairs.typed(key);
     solve();
     ctx.onChange?.();
   }
@@ -280,7 +193,7 @@ export function createPanel(ctx, spec) {
     /** Sets inputs { key: text } (the rest keep theirs) and solves: a prepared example. */
     load(values) {
       for (const [key, v] of Object.entries(values)) fields.get(key)?.restore(String(v));
-      pairNote.hidden = true;
+      pairs.hide();
       solve();
       ctx.onChange?.();
     },
@@ -292,16 +205,16 @@ export function createPanel(ctx, spec) {
     /** Back to the catalogue's example (the numbers the panel opened with). */
     reset() {
       for (const [key, f] of fields) f.restore(presetOf(key, f));
-      pairNote.hidden = true;
+      pairs.hide();
       solve();
     },
     /** A blank start: every input of the problem (not the constants) empty, no results shown. */
     clear() {
       for (const [key, f] of fields) if (!COMMON_INPUTS.has(key) && f.spec.kind !== 'choice' && f.spec.kind !== 'bool') f.set('');
-      pairNote.hidden = true;
+      pairs.hide();
       lastOk = null;
-      forgetWork();
-      workBox.open = false;
+      work.forget();
+      work.el.open = false;
       for (const row of outputRows.values()) row.show(undefined);
       replaceKids(warnings);
       used.textContent = '';
@@ -310,12 +223,12 @@ export function createPanel(ctx, spec) {
       ctx.onSolved?.(id, null);
     },
     /** Opens the worked solution and builds it now (before printing). */
-    openWork() { workBox.open = true; symbols.el.open = true; renderWork(); },
+    openWork: work.open,
     /** Builds the worked solution now, closed (the first view in the HTML holds it: readers
      *  without the script, and search engines, get the work too). */
-    buildWork() { renderWork(true); },
+    buildWork() { work.render(true); },
     /** Drops work built ahead while closed (exercise mode: the work is shown when asked for). */
-    dropWork() { if (!workBox.open && workFor) forgetWork(); },
+    dropWork: work.drop,
     get result() { return lastOk; },
     /** [result, inputs] of the last solve (result null after a clear), as onSolved was told. */
     get solved() { return lastReport; },
@@ -355,26 +268,8 @@ export function createPanel(ctx, spec) {
 }
 
 
-/** The panel's "Constants:" line: the preset and body its result used, each constant's value
- *  (marked where the panel's own field gave it), and whether the panel's preset is not the
- *  page's (pagePreset; presetLabel(id) names it). */
-function describeConstants(c, pagePreset, presetLabel = (id) => id) {
-  if (!c) return '';
-  // Ten significant digits: every preset's constant in full (398600.4418, 7.292115e-5), and a
-  // radius computed on the ellipsoid without its binary tail (6373.248572, not 6373.2485724701355);
-  // rates in e-notation (7.292115054e-5).
-  // A value of more than nine integer digits keeps one decimal: the Sun's 132712440018.9 (course).
-  const d = (x) => formatNumber(x, { sig: Math.max(10, Math.floor(Math.log10(Math.abs(x) || 1)) + 2), shortest: true, expBelow: 1e-3 });
-  const typed = (key) => (c.source?.[key] === 'override' ? ' (typed here)' : '');
-  const parts = [`μ = ${d(c.mu_km3s2)} km³/s²${typed('mu_km3s2')}`, `R = ${d(c.radius_km)} km${typed('radius_km')}`];
-  if (c.site_radius_km != null) parts.push(`site radius ${d(c.site_radius_km)} km${typed('site_radius_km')}`);
-  if (c.omega_rads != null) parts.push(`ω = ${d(c.omega_rads)} rad/s${typed('omega_rads')}`);
-  const own = pagePreset && c.preset !== pagePreset ? ` This panel's own choice overrides the page's ${presetLabel(pagePreset)}.` : '';
-  return `Constants: ${c.preset} preset, ${c.body}: ${parts.join(', ')}.${own}`;
-}
-
 // say: the help text as the page speaks it (inWords: labels for the keys the CLI's help names).
-function createField(ctx, problemId, ins, example, say) {
+export function createField(ctx, problemId, ins, example, say) {
   const inputId = newId('in', `${problemId}-${ins.key}`);
   const label = h('label', { for: inputId, text: ins.label || ins.key });
   const init = initialText(ins, example);
@@ -493,7 +388,7 @@ function createField(ctx, problemId, ins, example, say) {
 const convertedText = (x) => formatNumber(x, { sig: 12, shortest: true });
 
 /** One output's row; full() says whether copying gives every digit rather than those shown. */
-function createOutputRow(ctx, out, rerender, full = () => false) {
+export function createOutputRow(ctx, out, rerender, full = () => false) {
   const choices = unitChoices(ctx.units, out.dimension);
   const coreUnit = choices ? coreUnitId(choices, out.unit) : null;
   const cell = h('td', { class: 'num', role: 'cell', 'data-output': out.key });
@@ -557,76 +452,4 @@ function createOutputRow(ctx, out, rerender, full = () => false) {
       check();
     },
   };
-}
-
-/** An iteration's table in a step (core/catalog/problem.hpp, Request::table): the column heads as
- *  formulas, the cells as wasm/format.mjs iterationCell writes them. */
-function iterationTable({ columns, rows }) {
-  const head = (c) => h('th', { scope: 'col' }, mathElement(document, c) ?? c);
-  return h('div', { class: 'substituted iterations' },
-    h('table', {},
-      h('thead', {}, h('tr', {}, ...columns.map(head))),
-      h('tbody', {}, ...rows.map((r) => h('tr', {}, ...r.map((v, j) => h('td', { class: 'num', text: iterationCell(v, j) })))))));
-}
-
-/** A worked step as the page shows it; row (the output's, or null) gives its unit menu. */
-// The glossary (calc.glossary()) as a Map from a symbol's TeX to its entry, once per calc.
-const glossaries = new WeakMap();
-function glossaryOf(calc) {
-  let g = glossaries.get(calc);
-  if (!g) glossaries.set(calc, (g = new Map((calc?.glossary?.() ?? []).map((e) => [e.tex, e]))));
-  return g;
-}
-
-/** The "Symbols" disclosure under a worked solution: each symbol its steps use, in the order
- *  they first use it, with the quantity it stands for and its unit (calc.glossary(): one
- *  symbol, one meaning in every panel). show(calc, steps) fills it; it is empty without steps. */
-export function symbolsBox() {
-  const body = h('tbody');
-  const el = h('details', { class: 'symbols' }, h('summary', { text: 'Symbols' }),
-    h('table', { class: 'symbols' },
-      // The caption stands in for the summary on paper, which prints no summary (web/style.css).
-      h('caption', { text: 'Symbols' }),
-      h('thead', null, h('tr', null, ...['Symbol', 'Quantity', 'Unit'].map((t) => h('th', { scope: 'col', text: t })))),
-      body));
-  return {
-    el,
-    show(calc, steps) {
-      const glossary = glossaryOf(calc), seen = [];
-      for (const s of steps ?? []) for (const t of s.symbols ?? []) if (!seen.includes(t) && glossary.has(t)) seen.push(t);
-      replaceKids(body, seen.map((t) => {
-        const g = glossary.get(t);
-        return h('tr', { 'data-symbol': t },
-          h('th', { scope: 'row' }, mathElement(document, t) ?? h('code', { text: t })),
-          h('td', { text: g.quantity }),
-          h('td', { text: g.unit ? prettyUnit(g.unit) : 'pure number' }));
-      }));
-      el.hidden = seen.length === 0;
-    },
-  };
-}
-
-export function stepItem(step, spec, row) {
-  const out = spec.outputs.find((o) => o.key === step.output);
-  // The value in the unit chosen for its output (the substituted numbers stay in the core's).
-  const alt = out && step.unit === out.unit ? row?.inUnit(step.value) : null;
-  const num = formatNumber(step.value, { digits: out?.digits }), u = step.unit ? ` ${prettyUnit(step.unit)}` : '';
-  const math = (src, cls) => {
-    if (!src) return null;
-    const { math: m, pieces } = mathWithPieces(document, src);
-    if (!m) return h('div', { class: cls }, h('code', { text: src }));
-    // On a phone the formula shows in pieces that wrap (wasm/tex.mjs; web/style.css); the whole
-    // one stays, unseen there, for screen readers.
-    return h('div', { class: pieces ? `${cls} chunked` : cls }, m, pieces ? h('span', { class: 'chunks', 'aria-hidden': 'true' }, pieces) : null);
-  };
-  return h('li', { class: 'step' },
-    h('h4', { text: step.title }),
-    math(step.formula, 'formula'),
-    // An iteration's table, then where it ends. The substitution continues the formula: "= …"
-    // unless it states its own left side.
-    step.table ? iterationTable(step.table) : null,
-    math(step.substituted && !step.substituted.includes('=') ? `= ${step.substituted}` : step.substituted, 'substituted'),
-    h('p', { class: 'answer' }, h('span', { class: 'boxed' }, `${step.title.replace(/\s*\(.*\)$/, '')} = `,
-      h('strong', { text: alt ? formatNumber(alt.v, { sig: 6 }) : num }), alt ? ` ${alt.label}` : u),
-      alt ? ` (${num}${u}, the unit of the numbers above)` : null));
 }

@@ -35,6 +35,11 @@ export async function useDom() {
   const { parseHTML } = await import('linkedom');
   const w = parseHTML('<!doctype html><html><head></head><body></body></html>');
   Object.assign(globalThis, { window: w, document: w.document, Event: w.Event, HTMLElement: w.HTMLElement });
+  // linkedom's <select> has a value getter only: a browser's setter chooses the option.
+  let proto = Object.getPrototypeOf(w.document.createElement('select'));
+  while (proto && !Object.getOwnPropertyDescriptor(proto, 'value')) proto = Object.getPrototypeOf(proto);
+  const { get } = Object.getOwnPropertyDescriptor(proto, 'value');
+  Object.defineProperty(proto, 'value', { configurable: true, get, set(v) { for (const o of this.options) o.toggleAttribute('selected', o.value === String(v)); } });
   globalThis.requestAnimationFrame ??= (f) => setTimeout(f, 0);
   globalThis.cancelAnimationFrame ??= (t) => clearTimeout(t);
   return w;
