@@ -9,6 +9,8 @@ import { readInputs, inputPairs } from './panelinputs.mjs';
 import { shownValues, yearText, describeConstants } from './panelresults.mjs';
 import { copyBar } from './copybar.mjs';
 import { createWork } from './panelwork.mjs';
+import { mergedPairs } from './pairs.mjs';
+import { putNumber } from './digits.mjs';
 
 /** Inputs every problem takes, shown folded under "Constants and overrides". */
 export const COMMON_INPUTS = new Set(['constants', 'body', 'mu_km3s2', 'radius_km', 'site_radius_km', 'omega_rads']);
@@ -46,11 +48,22 @@ export function createPanel(ctx, spec) {
   const advanced = h('div', { class: 'fields' });
   const advancedBox = h('details', { class: 'advanced' }, h('summary', { text: 'Constants and overrides' }), advanced);
 
+  const merged = mergedPairs(spec, ctx.units);
   for (const ins of spec.inputs) {
-    const field = createField(ctx, id, ins, spec.example, (help) => inWords(help, spec, false, false));
+    if (merged.has(ins.key)) continue;
+    // A field that also takes a merged key's unit says what the quantity is (that key's help).
+    const alias = [...merged].find(([, m]) => m.into === ins.key);
+    const shownSpec = alias ? { ...ins, help: spec.inputs.find((i) => i.key === alias[0]).help } : ins;
+    const field = createField(ctx, id, shownSpec, spec.example, (help) => inWords(help, spec, false, false));
     fields.set(ins.key, field);
     (COMMON_INPUTS.has(ins.key) ? advanced : main).appendChild(field.row);
     if (COMMON_INPUTS.has(ins.key) && ins.key !== 'constants' && ins.key !== 'body' && field.text() !== '') advancedBox.open = true;
+  }
+  for (const [key, { into, unit }] of merged) {
+    const shown = fields.get(into);
+    const example = spec.example?.[key];
+    if (example !== undefined && shown.text() === '') { shown.set(String(example), unit); shown.initialState = shown.state(); }
+    fields.set(key, aliasField(shown, unit, spec.inputs.find((i) => i.key === key)));
   }
 
   // The page's constants preset (ctx.preset()) is every panel's: it takes it when built and when
@@ -383,6 +396,20 @@ export function createField(ctx, problemId, ins, example, say) {
   return field;
 }
 
+/** A catalogue key the page shows through another key's field (web/pairs.mjs): what is given
+ *  for it (an example, a permalink, an assignment's variant) goes into that field in `unit`; it
+ *  reads as not given, since the shown field sends the value. */
+function aliasField(shown, unit, spec) {
+  const put = (value) => { if (String(value).trim() !== '') shown.set(String(value), unit); };
+  return {
+    spec, row: shown.row, input: shown.input, initialState: '',
+    text: () => '', read: () => ({}), state: () => '',
+    set: put, restore: put,
+    setInvalid: (bad, errId) => shown.setInvalid(bad, errId),
+    setUnit() {},
+  };
+}
+
 /** A converted number as an input's text: 12 significant digits drop the binary noise of the
  *  factor (7100 × 1000 stays 7100000, 1 AU in km stays 149597870.7). */
 const convertedText = (x) => formatNumber(x, { sig: 12, shortest: true });
@@ -447,7 +474,8 @@ export function createOutputRow(ctx, out, rerender, full = () => false) {
       if (tr.hidden) { value = undefined; cell.textContent = '—'; cell.removeAttribute('data-value'); return; }
       const unit = choices ? unitCell.value : coreUnit;
       value = unit === coreUnit ? v : v / factorTo(choices, unit, coreUnit);
-      cell.textContent = formatNumber(value, unit === coreUnit ? { digits: out.digits } : { sig: 6 });
+      // A Julian date stays one run of digits, as almanacs print it.
+      putNumber(cell, formatNumber(value, unit === coreUnit ? { digits: out.digits } : { sig: 6 }), !/jd$/.test(out.key));
       cell.dataset.value = fullPrecision(value);
       check();
     },

@@ -199,7 +199,7 @@ export function createSolarView(app) {
 /** The orbit results' real-element rows: the Earth (Table 1 at J2000) and 1P/Halley (JPL#75 at its epoch). */
 function realElementsTable(calc, moid) {
   const columns = [{ key: 'name', label: 'Orbit' }, ...[['a', 'au'], ['e', ''], ['i', 'deg'], ['Ω', 'deg'], ['ω', 'deg'], ['Epoch', 'JD (TDB)'], ['MOID with Earth', 'au']]
-    .map(([label, unit]) => ({ key: label, label, unit, numeric: true }))];
+    .map(([label, unit]) => ({ key: label, label, unit, numeric: true, jd: label === 'Epoch' }))];
   const t = dataTable({ name: 'orbits-real', caption: 'Real elements (heliocentric ecliptic J2000)', columns });
   t.setRows([['earth', 'Earth (JPL Table 1)', '—'], ['halley', '1P/Halley (JPL#75)', moid.ok ? formatNumber(moid.outputs.moid_au, { digits: 7 }) : '—']].map(([id, name, m]) => {
     const el = calc.kernels.solarElements(id, 2451545);

@@ -4,9 +4,11 @@
 import { h, replaceKids, selectOf, copyText, download, flash } from './dom.mjs';
 import { formatNumber, readNumber, prettyUnit } from '../wasm/format.mjs';
 import { toCSV, toMarkdown, toLatex } from './export.mjs';
+import { putNumber } from './digits.mjs';
 import { joinFields, splitFields } from './state.mjs';
 
-/** A table of `columns` ({ key, label, unit, numeric }) with sorting and exports.
+/** A table of `columns` ({ key, label, unit, numeric, jd }: jd, a column of Julian dates, keeps
+ *  its digits ungrouped) with sorting and exports.
  *  setRows(rows): rows are { cells: [text], sort: [value], actions?: Node, error?: text }. */
 export function dataTable({ name, caption, columns, onSort }) {
   let rows = [];
@@ -40,7 +42,9 @@ export function dataTable({ name, caption, columns, onSort }) {
     replaceKids(tbody, ordered().map((r) => h('tr', { class: r.selected ? 'selected' : null, 'data-row': r.key ?? null },
       r.error
         ? [h('td', { text: r.cells[0] }), h('td', { class: 'error', colspan: columns.length - 1, text: r.error })]
-        : r.cells.map((t, i) => h(i === 0 ? 'th' : 'td', { scope: i === 0 ? 'row' : null, class: columns[i].numeric ? 'num' : null, text: t })),
+        : r.cells.map((t, i) => (i > 0 && columns[i].numeric
+          ? putNumber(h('td', { class: 'num' }), t, !columns[i].jd)
+          : h(i === 0 ? 'th' : 'td', { scope: i === 0 ? 'row' : null, class: columns[i].numeric ? 'num' : null, text: t }))),
       actions ? h('td', { class: 'noprint actions' }, r.actions ?? null) : null)));
   }
 

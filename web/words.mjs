@@ -12,6 +12,9 @@ export function inWords(message, spec, rule = false, capital = true) {
   let s = String(message ?? '').replace(/\s*\(([A-Za-z][A-Za-z0-9_]*)\)/g, (m, k) => (names.has(k) ? '' : m));
   // A rule line (spec.rule) names inputs by bare keys only, also those without "_" (e, F, revs),
   // and a key inside a label (M0_deg's "… at epoch_jd") becomes that key's label too.
+  // Two keys of one label ("a1_au|a1_km", one quantity in two units) read as that label once
+  // (done on the keys: a backreference over the labels backtracked differently in Chromium's V8).
+  if (rule) s = s.replace(/\b([A-Za-z][A-Za-z0-9_]*)\|([A-Za-z][A-Za-z0-9_]*)\b/g, (m, a, b) => (names.has(a) && names.get(a) === names.get(b) ? a : m));
   const word = rule ? /`?\b([A-Za-z][A-Za-z0-9_]*)\b`?/g : /`?\b([A-Za-z][A-Za-z0-9]*_[A-Za-z0-9_]+)\b`?/g;
   const say = (k) => mid(rule ? names.get(k).replace(/\b[A-Za-z][A-Za-z0-9]*_[A-Za-z0-9_]+\b/g, (j) => (j !== k && names.has(j) ? mid(names.get(j)) : j)) : names.get(k));
   s = s.replace(word, (m, k) => (names.has(k) ? say(k) : m));

@@ -147,7 +147,7 @@ void solve(Request& q) {
 extern const ProblemDef kOrbitMoid = {
     "orbit.moid", "Closest approach of two orbits (MOID)", "orbits",
     "The minimum distance between two orbits around the Sun, wherever the bodies are, and the two closest points.",
-    "Each orbit: a name (orbit1, orbit2) or a1_au|a1_km, e1, i1_deg, raan1_deg, argp1_deg; jd|utc dates the planets (default: a named small body's epoch, else J2000).",
+    "Each orbit: a name (orbit1, orbit2) or a1_au|a1_km, e1, i1_deg, raan1_deg, argp1_deg; jd|utc dates the planets (default: the epoch of a named comet or asteroid, else J2000).",
     APSIS_ROWS(kIn), APSIS_ROWS(kOut),
     // AAE 251 Assignment 3, Question 4 with the comet's real orbit (JPL SBDB, solution JPL#75).
     "orbit1=earth orbit2=halley",
