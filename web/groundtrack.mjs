@@ -83,7 +83,7 @@ export function createGroundTrack(app, source) {
     ctx.lineWidth = 2;
     ctx.beginPath(); ctx.arc(sx(s.lon), sy(s.lat), 6, 0, 7); ctx.stroke();
     label(ctx, info.siteName, sx(s.lon) + (s.lon > 90 ? -9 : 9), sy(s.lat) - 10, C_SITE, s.lon > 90 ? 'right' : 'left');
-    label(ctx, `${info.revs} rev., T = ${minText(info.period)}`, box.x + 6, box.y + box.h - 10, INK);
+    label(ctx, `${info.revs} rev., T = ${minText(info.period)}${info.launched ? `, launched ${info.launched.utc.slice(11, 16)} UTC` : ''}`, box.x + 6, box.y + box.h - 10, INK);
   }
 
   plot.canvas.addEventListener('pointermove', (e) => {
@@ -111,13 +111,14 @@ export function createGroundTrack(app, source) {
         ticks = Array.from({ length: g.ticks.length / 4 }, (_, k) => at(g.ticks, k));
         // The westward shift per revolution, read off the core's points one period apart.
         const shift = wrapDegrees(pts[0].lon - pts[PER_REV].lon, -180);
-        info = { revs, period: src.period, siteName: src.site ?? 'launch site', shift, thetaG: src.thetaG };
+        info = { revs, period: src.period, siteName: src.site ?? 'launch site', shift, thetaG: src.thetaG, launched: src.launched ?? null };
       }
     }
     err.textContent = error ?? '';
     err.hidden = !error;
     plot.describe(h('p', {
-      text: info ? `Ground track, ${info.revs} revolution${info.revs > 1 ? 's' : ''} of ${minText(info.period)} from ${info.siteName} (${latText(pts[0].lat)}, ${lonText(pts[0].lon)}), θ_g = ${f(info.thetaG, 3)}° at launch. ` +
+      text: info ? `Ground track, ${info.revs} revolution${info.revs > 1 ? 's' : ''} of ${minText(info.period)} from ${info.siteName} (${latText(pts[0].lat)}, ${lonText(pts[0].lon)}), ` +
+        `${info.launched ? `launched ${info.launched.utc}${info.launched.window ? ` (the ${info.launched.window} window)` : ''}, ` : ''}θ_g = ${f(info.thetaG, 3)}° at launch, heading ${pts[1].lat >= pts[0].lat ? 'north' : 'south'}. ` +
         `It reaches latitudes up to ${f(Math.max(...pts.map((p) => Math.abs(p.lat))))}°, and each revolution lands ${f(info.shift)}° ${info.shift >= 0 ? 'west' : 'east'} of the one before; ${ticks.length} dots at 10-minute intervals.`
         : `No ground track: ${error ?? 'no orbit yet'}.`,
     }));

@@ -32,11 +32,20 @@ export function createPlanning(app, panels) {
   };
   const failed = (p) => p.error && { error: `${p.spec.title}: ${p.spec.inputs.find((i) => i.key === p.error.input)?.label ?? p.error.input ?? 'inputs'}: ${p.error.message}` };
 
+  // The instant the initial conditions launch at (their utc box: a flown window writes it), and
+  // which window that is when it is the window panel's own instant.
+  const launchedAt = () => {
+    const utc = ic.fields.get('utc')?.text().trim();
+    if (!utc) return null;
+    const o = !win.error && win.result?.outputs, date = win.fields.get('date').text().trim();
+    const same = (k) => Number.isFinite(o?.[k]) && Date.parse(utcText(date, o[k]).replace(' ', 'T').replace(' UTC', 'Z')) === Date.parse(utc);
+    return { utc: utc.replace('T', ' ').replace(/Z$/, ' UTC'), window: same('t_asc_s') ? 'northbound' : same('t_desc_s') ? 'southbound' : null };
+  };
   const track = createGroundTrack(app, () => failed(ic) || (ic.result && (() => {
     const r = ic.result, o = r.outputs;
     if (!(o.period_s > 0)) return { error: 'the launched orbit is open (e ≥ 1): it has no revolutions to draw' };
     return { state: [o.x_km, o.y_km, o.z_km, o.vx_kms, o.vy_kms, o.vz_kms], thetaG: o.theta_g_deg, mu: r.constants.mu_km3s2, omega: r.constants.omega_rads,
-      period: o.period_s, site: nearest(num(ic, 'lat_deg'), num(ic, 'lon_deg'))?.name };
+      period: o.period_s, site: nearest(num(ic, 'lat_deg'), num(ic, 'lon_deg'))?.name, launched: launchedAt() };
   })()));
   const winSite = () => nearest(num(win, 'lat_deg'), num(win, 'lon_deg'));
   const timeline = createWindowPlot(() => failed(win) || (win.result && { date: win.fields.get('date').text().trim(), site: winSite(), outputs: win.result.outputs }));

@@ -68,6 +68,16 @@ test('Cape to 51.6°: two windows, the timeline, the ground track from the site,
   assert.match(readout, /latitude 28\.40° N/);
   assert.match(readout, /longitude 80\.61° W/);
   assert.match(await alt(page, 'groundtrack'), /2 revolutions .* from Cape Canaveral Space Force Station \(28\.40° N, 80\.61° W\)/);
+  // The track is the window just flown: its text names that window's instant, and it heads north;
+  // flying the southbound window redraws it from that instant, heading south.
+  assert.match(await alt(page, 'groundtrack'), new RegExp(`launched 2025-06-01 ${hms(o.t_asc_s)} UTC \\(the northbound window\\), θ_g = [\\d.]+° at launch, heading north\\.`));
+  const north = await page.evaluate(() => document.querySelector('canvas[data-plot="groundtrack"]').toDataURL());
+  await page.getByRole('button', { name: 'Fly the southbound window' }).click();
+  await frames(page);
+  assert.match(await alt(page, 'groundtrack'), new RegExp(`launched 2025-06-01 ${hms(o.t_desc_s)} UTC \\(the southbound window\\), θ_g = [\\d.]+° at launch, heading south\\.`));
+  assert.notEqual(await page.evaluate(() => document.querySelector('canvas[data-plot="groundtrack"]').toDataURL()), north, 'the drawing changed');
+  await page.getByRole('button', { name: 'Fly the northbound window' }).click();
+  await frames(page);
   // Three revolutions draw more.
   await page.getByLabel('Ground track revolutions', { exact: true }).selectOption('3');
   await frames(page);
