@@ -11,6 +11,7 @@ import { PARTS, QUESTIONS, KEYWORDS, chaptersFor, assertPart, assertRegistry } f
 import { renderContents, bindContents } from './nav.mjs';
 import { embedControl } from './embedthis.mjs';
 import { addClockTimes } from './clock.mjs';
+import { printOnly, handoutDialog, markWholeParts } from './printing.mjs';
 
 const THEMES = [['auto', 'Theme: system'], ['light', 'Theme: light'], ['dark', 'Theme: dark']];
 
@@ -303,7 +304,7 @@ async function buildPage(rawCalc, live, prerender) {
     const toggle = h('button', { type: 'button', class: 'small tools-toggle noprint', 'aria-expanded': 'false', 'aria-controls': 'page-tools', text: 'Settings',
       onclick: () => { const open = header.classList.toggle('tools-open'); toggle.setAttribute('aria-expanded', String(open)); } });
     const tools = h('div', { class: 'page-tools noprint', id: 'page-tools' }, h('label', { for: 'preset', text: 'Constants ' }), presetSel,
-      share, h('button', { type: 'button', class: 'small', text: 'Print handout', onclick: async () => { await buildAll(); print(); } }), themeSel,
+      share, h('button', { type: 'button', class: 'small', 'aria-haspopup': 'dialog', text: 'Print handout', onclick: () => handout().open() }), themeSel,
       h('span', { class: 'ex-toggle' }, exBox, h('label', { for: 'exercise', text: ' Exercise mode' })), exLink, blank);
     // The skip link moves focus without touching the hash (a changed hash reloads the page state).
     root.tabIndex = -1;
@@ -378,11 +379,15 @@ async function buildPage(rawCalc, live, prerender) {
     // no task between them, so all of it settles in this event's microtasks, before the browser
     // lays the page out for print (tests/browser/print.test.mjs prints a PDF to check it).
     // "Print this question" prints its panel alone: nothing else is built for it.
+    // A handout of picked parts (printing.mjs) prints what was built for it. Either way the parts
+    // short enough are then marked to be kept whole on a page (printing.mjs markWholeParts).
     addEventListener('beforeprint', () => {
-      for (const inst of built.values()) inst.print?.();
-      if (document.body.dataset.printOne !== undefined) return;
+      const some = document.querySelectorAll('[data-print-one]:not(body), [data-print-pick]:not(body)');
+      const printed = (inst) => !some.length || [...some].some((el) => el.contains(inst.el));
+      for (const inst of built.values()) if (printed(inst)) inst.print?.();
+      if (some.length) { markWholeParts(document); return; }
       const before = new Set(built.keys());
-      buildAll().then(() => { for (const [k, inst] of built) if (!before.has(k)) inst.print?.(); });
+      buildAll().then(() => { for (const [k, inst] of built) if (!before.has(k)) inst.print?.(); markWholeParts(document); });
     });
     performance.mark('apsis:ready');
   }
@@ -456,6 +461,23 @@ async function buildPage(rawCalc, live, prerender) {
     opened.set(id, ready);
     wholes.set(id, ready.then(() => whole));
     return ready;
+  }
+
+  /** The "Print handout" dialog (printing.mjs), made when first opened: the homework's questions
+   *  and the chapters; what is picked is built, then printed. */
+  let handoutBox = null;
+  function handout() {
+    if (handoutBox) return handoutBox;
+    handoutBox = handoutDialog({
+      questions: Object.keys(QUESTIONS).filter((k) => descriptors.has(k)).map((k) => ({ key: k, label: `${QUESTIONS[k]} · ${descriptors.get(k).title}` })),
+      chapters: chapters.map((c) => ({ id: c.id, title: c.title })),
+      async build(keys, ids) {
+        for (const d of descriptors.values()) if (ids.includes(d.chapter) || keys.includes(d.key)) await buildPart(d);
+        return [...ids.map((id) => sections.get(id)), ...keys.map((k) => placeOf(k))];
+      },
+    });
+    document.body.append(handoutBox.el);
+    return handoutBox;
   }
 
   /** Every chapter, every part (before printing the handout). */
@@ -569,13 +591,4 @@ function postHeight() {
   };
   new ResizeObserver(send).observe(document.documentElement);
   send();
-}
-
-/** Prints one panel: body[data-print-one] (style.css) hides the rest until printing ends. */
-function printOnly(el) {
-  el.dataset.printOne = '';
-  document.body.dataset.printOne = '';
-  const done = () => { delete el.dataset.printOne; delete document.body.dataset.printOne; removeEventListener('afterprint', done); };
-  addEventListener('afterprint', done);
-  print();
 }

@@ -8,15 +8,28 @@ import { startBrowser, openPage, ready, sel, open, openAll } from './helpers.mjs
 const env = await startBrowser();
 test.after(() => env.close());
 
-test('print: sections start pages, panels stay whole', async () => {
+test('print: sections start pages, a part that fits stays whole, a longer one breaks between its steps', async () => {
   const p = await openPage(env, env.url);
   const { page } = p;
   await ready(page);
+  // Printing marks the parts short enough to keep whole (web/printing.mjs), once every chapter
+  // is built.
+  await page.evaluate(() => dispatchEvent(new Event('beforeprint')));
+  await page.waitForFunction(() => document.querySelectorAll('section.topic:not([data-built])').length === 0 && document.querySelector('[data-print-whole]'));
   await page.emulateMedia({ media: 'print' });
   const styles = await page.evaluate(() => [...document.querySelectorAll('section.topic')].map((s) => [s.id, getComputedStyle(s).breakBefore]));
   assert.deepEqual(styles.slice(0, 2), [['orbits', 'auto'], ['launch', 'page']]);
   assert.ok(styles.slice(1).every(([, b]) => b === 'page'), JSON.stringify(styles));
-  assert.equal(await page.locator(sel('orbit.shape')).evaluate((e) => getComputedStyle(e).breakInside), 'avoid');
+  const breaks = (s) => page.locator(s).evaluate((e) => getComputedStyle(e).breakInside);
+  // Questions 1–2 take two pages: kept whole, the panel was pushed off page 1, which then held
+  // only the header. Each of its steps, and its inputs, stay whole.
+  assert.equal(await breaks(sel('orbit.shape')), 'auto');
+  assert.equal(await breaks(sel('orbit.shape', 'form.inputs')), 'avoid');
+  assert.equal(await breaks(sel('orbit.shape', 'li.step >> nth=0')), 'avoid');
+  assert.equal(await page.locator(sel('orbit.shape', 'h3')).evaluate((e) => getComputedStyle(e).breakAfter), 'avoid');
+  // The transfers table and the inclination chart fit in half a page: kept whole.
+  assert.equal(await breaks('[data-part="table:transfers"]'), 'avoid');
+  assert.equal(await breaks('[data-part="plot:inclination"]'), 'avoid');
   await p.close();
 });
 
