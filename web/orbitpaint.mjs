@@ -2,7 +2,7 @@
 // markers and labels, and the legend, onto a 2D context from a model, with no state of its own.
 // Tested in Node against a recording context (tests/node/web-orbitpaint.test.mjs).
 import { formatNumber } from '../wasm/format.mjs';
-import { drawAxes, label, labelPlacer, tone, isDark, centralBody, INK, MUTED } from './plot.mjs';
+import { drawAxes, label, labelPlacer, tone, paper, centralBody, INK, MUTED } from './plot.mjs';
 
 const APSIS_WORDS = { earth: ['perigee', 'apogee'], sun: ['perihelion', 'aphelion'] };
 
@@ -21,7 +21,7 @@ export function orbitPaths(data, toScreen) {
 /** Paints the drawing on ctx (w × ht CSS px). m: { V (web/orbitview.mjs, laid out and fitted),
  *  body ('earth' | 'sun'), R (its radius, km), unit ({ factor, label }: the lengths' unit),
  *  data ([{ orbit, res, pts, color, marks }]), paths (orbitPaths of data) }. Returns the labels'
- *  boxes, rounded ([text, left, top, right, bottom], the legend's with text ''). */
+ *  boxes, rounded ([text, left, top, right, bottom], the legend's with text '', markers' '•'). */
 export function paintOrbits(ctx, w, ht, { V, body, R, unit, data, paths }) {
   const { box, view, toScreen, toWorld } = V;
   const f = unit.factor;
@@ -37,51 +37,68 @@ export function paintOrbits(ctx, w, ht, { V, body, R, unit, data, paths }) {
   const [fx, fy] = toScreen(0, 0);
   centralBody(ctx, fx, fy, R * view.s, body === 'sun');
   const words = APSIS_WORDS[body] ?? ['periapsis', 'apoapsis'];
-  // A marker's label goes at (dx, dy) from it, else mirrored left, below or further out,
-  // wherever it stays in the frame and overlaps no label drawn before nor the legend; else it is left out
-  // (the marker stays). The boxes are in the canvas's data-labels.
+  // Every curve and marker first; then each marker's label at (dx, dy) from it, else mirrored,
+  // else further out with a leader line (web/labels.mjs), wherever it stays in the frame and
+  // covers no label, no marker and not the legend; else it is left out (the marker stays). A
+  // position ν on an apsis shares the apsis's label. The boxes are in the canvas's data-labels
+  // (markers named '•', the legend's rows '').
   const labels = labelPlacer(ctx, box);
   const placed = labels.boxes;
-  data.forEach((d, k) => placed.push(['', box.x + 6, box.y + 6 + 16 * k, box.x + 30 + ctx.measureText(d.orbit.name).width, box.y + 22 + 16 * k]));
-  const tag = (text, sx, sy, color, dx, dy) => labels.place(text,
-    [[sx + dx, sy + dy], [sx + dx, sy - dy], [sx - dx, sy + dy, 'right'], [sx - dx, sy - dy, 'right'], [sx + dx, sy + 2.6 * dy], [sx + dx, sy - 2.6 * dy]], color);
+  data.forEach((d, k) => labels.reserve({ x: box.x + 6, y: box.y + 6 + 16 * k, w: 24 + ctx.measureText(d.orbit.name).width, h: 16 }));
+  // The central body when it is a dot (a disc is pale enough to write on).
+  const rb = Math.max(3, R * view.s);
+  if (rb < 12) labels.reserve({ x: fx - rb, y: fy - rb, w: 2 * rb, h: 2 * rb }, '•');
+  const tags = [];
+  const mark = (sx, sy, text, color, dx, dy) => {
+    labels.reserve({ x: sx - 5, y: sy - 5, w: 10, h: 10 }, '•');
+    if (text) tags.push([text, sx, sy, color, dx, dy]);
+  };
   data.forEach((d, k) => {
     ctx.strokeStyle = tone(d.color);
     ctx.lineWidth = 2;
     ctx.stroke(paths[k]);
     const o = d.res.outputs;
-    const dot = (x, y, filled, text) => {
+    const nuDeg = Number.isFinite(o.r_km) && Number.isFinite(d.orbit.nu_deg) ? d.orbit.nu_deg : NaN;
+    const nuText = `ν = ${formatNumber(nuDeg, { sig: 4 })}°`;
+    // ν at an apsis (0° or 180°, to a thousandth of a degree) is that apsis's marker.
+    const at = (deg) => Math.abs(((((nuDeg - deg) % 360) + 540) % 360) - 180) < 1e-3;
+    const dot = (x, y, filled, text, apsis) => {
       const [sx, sy] = toScreen(x, y);
       ctx.beginPath();
       ctx.arc(sx, sy, 4, 0, 2 * Math.PI);
-      ctx.fillStyle = filled ? tone(d.color) : isDark() ? '#161b22' : '#fff';
+      ctx.fillStyle = filled ? tone(d.color) : paper();
       ctx.fill();
       ctx.strokeStyle = tone(d.color);
       ctx.lineWidth = 1.5;
       ctx.stroke();
-      if (text) tag(text, sx, sy, d.color, 7, -8);
+      mark(sx, sy, at(apsis) ? [`${text}, ${nuText}`, text] : text, d.color, 7, -8);
     };
     // A circle has no apsides to mark.
-    if (o.e > 0) dot(o.rp_km, 0, true, words[0]);
-    if (o.e > 0 && Number.isFinite(o.ra_km) && o.ra_km > 0) dot(-o.ra_km, 0, false, words[1]);
-    if (Number.isFinite(o.r_km) && Number.isFinite(d.orbit.nu_deg)) {
-      const nu = (d.orbit.nu_deg * Math.PI) / 180;
+    const apsides = o.e > 0, far = apsides && Number.isFinite(o.ra_km) && o.ra_km > 0;
+    if (apsides) dot(o.rp_km, 0, true, words[0], 0);
+    if (far) dot(-o.ra_km, 0, false, words[1], 180);
+    if (Number.isFinite(nuDeg)) {
+      const nu = (nuDeg * Math.PI) / 180;
       const [sx, sy] = toScreen(o.r_km * Math.cos(nu), o.r_km * Math.sin(nu));
       ctx.fillStyle = tone(d.color);
       ctx.beginPath();
       ctx.moveTo(sx, sy - 6); ctx.lineTo(sx + 6, sy); ctx.lineTo(sx, sy + 6); ctx.lineTo(sx - 6, sy);
       ctx.closePath();
       ctx.fill();
-      tag(`ν = ${formatNumber(d.orbit.nu_deg, { sig: 4 })}°`, sx, sy, d.color, 8, 10);
+      mark(sx, sy, (apsides && at(0)) || (far && at(180)) ? '' : nuText, d.color, 8, 10);
     }
     for (const m of d.marks) {
       const nu = (m.nu_deg * Math.PI) / 180;
       const [sx, sy] = toScreen(m.r * Math.cos(nu), m.r * Math.sin(nu));
       ctx.fillStyle = tone(d.color);
       ctx.fillRect(sx - 4, sy - 4, 8, 8);
-      tag(m.name, sx, sy, d.color, 8, -10);
+      mark(sx, sy, m.name, d.color, 8, -10);
     }
   });
+  for (const [text, sx, sy, color, dx, dy] of tags) {
+    const first = [[sx + dx, sy + dy], [sx + dx, sy - dy], [sx - dx, sy + dy, 'right'], [sx - dx, sy - dy, 'right'], [sx + dx, sy + 2.6 * dy], [sx + dx, sy - 2.6 * dy]];
+    for (const t of [text].flat()) if (labels.place(t, first, color) || labels.near(t, sx, sy, color, { gap: 10, rings: [18, 36, 60] })) break;
+  }
   ctx.restore();
   // Legend.
   let y = box.y + 14;
@@ -92,5 +109,5 @@ export function paintOrbits(ctx, w, ht, { V, body, R, unit, data, paths }) {
     y += 16;
   }
   if (R * view.s < 3) label(ctx, `${body === 'sun' ? 'Sun' : 'Earth'} enlarged to be seen`, box.x + box.w - 6, box.y + box.h - 10, MUTED, 'right');
-  return placed.map((b) => b.map((v) => (typeof v === 'number' ? Math.round(v) : v)));
+  return placed.map((b) => [b.text, ...[b.x, b.y, b.x + b.w, b.y + b.h].map(Math.round)]);
 }

@@ -3,6 +3,7 @@
 // overlay for hover readouts, a text alternative and PNG export.
 import { h, download } from './dom.mjs';
 import { ticks, tickLabel } from './ticks.mjs';
+import { createPlacer, around, nearestPoint } from './labels.mjs';
 
 export const COLORS = ['#1f5fbf', '#c2410c', '#15803d', '#7c3aed', '#b91c1c', '#0e7490', '#a16207', '#be185d'];
 // The drawings follow the page's theme (style.css): each light colour has a dark-theme tone
@@ -24,6 +25,8 @@ export function isDark() {
   const t = document.documentElement.dataset.theme;
   return t === 'dark' || (t !== 'light' && !!darkQuery?.matches && !matchMedia('print').matches);
 }
+/** The drawings' background in the current theme. */
+export const paper = () => theme.bg;
 /** `color` (one of the light palette's) in the current theme. */
 export const tone = (color) => (theme === DARK ? DARK_TONES[color] ?? color : color);
 function applyTheme() {
@@ -35,6 +38,23 @@ const painters = new Set();
 export function repaintAll() { for (const p of painters) p(); }   // (one off screen paints when it comes into view)
 darkQuery?.addEventListener?.('change', repaintAll);
 export const FONT = '12px system-ui, -apple-system, "Segoe UI", Roboto, sans-serif';
+
+// Every text a drawing writes goes through text() (label() and the axes' ticks too), which
+// records its box, { text, x, y, w, h } in CSS px from the canvas's top-left corner (the ink's
+// extent, ctx.measureText, through the current transform), in the canvas's labelBoxes for the
+// paint that drew it: tests/browser/labels.test.mjs checks that none overlap or leave the canvas.
+let written = null, writtenDpr = 1;
+/** ctx.fillText(text, x, y), recorded in the canvas's labelBoxes. */
+export function text(ctx, str, x, y) {
+  ctx.fillText(str, x, y);
+  if (!written || !str) return;
+  const m = ctx.measureText(str), t = ctx.getTransform();
+  const l = x - m.actualBoundingBoxLeft, r = x + m.actualBoundingBoxRight, tp = y - m.actualBoundingBoxAscent, bt = y + m.actualBoundingBoxDescent;
+  const xs = [], ys = [];
+  for (const [px, py] of [[l, tp], [r, tp], [l, bt], [r, bt]]) { xs.push((t.a * px + t.c * py + t.e) / writtenDpr); ys.push((t.b * px + t.d * py + t.f) / writtenDpr); }
+  const bx = Math.min(...xs), by = Math.min(...ys);
+  written.push({ text: str, x: bx, y: by, w: Math.max(...xs) - bx, h: Math.max(...ys) - by });
+}
 
 /** A drawing: { el (figure), canvas, overlay, request(), size(), png(name), describe(nodes) }.
  *  draw(ctx, w, h) paints in CSS pixels. */
@@ -65,7 +85,9 @@ export function createPlot(kind, { label, caption, draw, onResize }) {
     ctx.fillStyle = theme.bg;
     ctx.fillRect(0, 0, w, hgt);
     ctx.font = FONT;
-    draw(ctx, w, hgt);
+    written = [];
+    writtenDpr = dpr;
+    try { draw(ctx, w, hgt); } finally { canvas.labelBoxes = written; written = null; }
   }
   /** Marks the drawing dirty: it is painted once, at the next animation frame on screen. */
   function request() {
@@ -125,18 +147,20 @@ export function drawAxes(ctx, { w, h, x0, x1, y0, y1, sx, sy, xUnit, yUnit, box,
   ctx.fillStyle = MUTED;
   ctx.textAlign = 'center';
   ctx.textBaseline = 'top';
-  for (const v of xt.values) {
-    const x = Math.round(sx(v)) + 0.5;
-    ctx.beginPath(); ctx.moveTo(x, box.y); ctx.lineTo(x, box.y + box.h); ctx.stroke();
-    ctx.fillText(tickLabel(v, xt.step), x, box.y + box.h + 4);
+  // Grid lines at every tick; tick labels thinned to every k-th where neighbours would touch
+  // (a phone's narrow axis), shifted inside the canvas at its edges, none written off it.
+  const xs = xt.values.map((v) => [Math.round(sx(v)) + 0.5, tickLabel(v, xt.step)]);
+  const ys = yt.values.map((v) => [Math.round(sy(v)) + 0.5, tickLabel(v, yt.step)]);
+  for (const [x] of xs) { ctx.beginPath(); ctx.moveTo(x, box.y); ctx.lineTo(x, box.y + box.h); ctx.stroke(); }
+  for (const [y] of ys) { ctx.beginPath(); ctx.moveTo(box.x, y); ctx.lineTo(box.x + box.w, y); ctx.stroke(); }
+  const xw = (t) => ctx.measureText(t).width;
+  for (const [x, t] of thinned(xs, xw, 6)) {
+    const half = xw(t) / 2, at = Math.min(w - 1 - half, Math.max(1 + half, x));
+    if (x >= 0 && x <= w) text(ctx, t, at, box.y + box.h + 4);
   }
   ctx.textAlign = 'right';
   ctx.textBaseline = 'middle';
-  for (const v of yt.values) {
-    const y = Math.round(sy(v)) + 0.5;
-    ctx.beginPath(); ctx.moveTo(box.x, y); ctx.lineTo(box.x + box.w, y); ctx.stroke();
-    ctx.fillText(tickLabel(v, yt.step), box.x - 5, y);
-  }
+  for (const [y, t] of thinned(ys, () => 12, 2)) if (y >= 0 && y <= h) text(ctx, t, box.x - 5, Math.min(h - 7, Math.max(7, y)));
   ctx.strokeStyle = MUTED;
   ctx.strokeRect(box.x + 0.5, box.y + 0.5, box.w, box.h);
   // Axis titles: centred under the tick labels when the margin has room, else in the corner.
@@ -144,17 +168,28 @@ export function drawAxes(ctx, { w, h, x0, x1, y0, y1, sx, sy, xUnit, yUnit, box,
   ctx.textBaseline = 'bottom';
   const roomBelow = h - (box.y + box.h) >= 34;
   ctx.textAlign = roomBelow ? 'center' : 'left';
-  if (xUnit) ctx.fillText(xUnit, roomBelow ? box.x + box.w / 2 : 2, h - 2);
+  if (xUnit) text(ctx, xUnit, roomBelow ? box.x + box.w / 2 : 2, h - 2);
   if (yUnit) {
     ctx.save();
     ctx.translate(11, box.y + box.h / 2);
     ctx.rotate(-Math.PI / 2);
     ctx.textAlign = 'center';
     ctx.textBaseline = 'middle';
-    ctx.fillText(yUnit, 0, 0);
+    text(ctx, yUnit, 0, 0);
     ctx.restore();
   }
   ctx.restore();
+}
+
+/** Every k-th of the ticks [[px, text], …] (k = 1, 2, 3, …; the first kept) for the least k at which
+ *  kept neighbours, size(text) px long along the axis, stand `gap` px apart. */
+export function thinned(ticks, size, gap) {
+  const room = (a, b) => Math.abs(b[0] - a[0]) >= (size(a[1]) + size(b[1])) / 2 + gap;
+  for (let k = 1; k < ticks.length; k++) {
+    const kept = ticks.filter((_, i) => i % k === 0);
+    if (kept.every((t, i) => i === 0 || room(kept[i - 1], t))) return kept;
+  }
+  return ticks.slice(0, 1);
 }
 
 function stepTicks(lo, hi, step) {
@@ -198,47 +233,49 @@ export function arrow(ctx, x0, y0, x1, y1, color, width = 2) {
 }
 
 /** Text with a halo of the background colour so it stays legible over lines. */
-export function label(ctx, text, x, y, color = INK, align = 'left', baseline = 'middle') {
+export function label(ctx, str, x, y, color = INK, align = 'left', baseline = 'middle') {
   ctx.save();
   ctx.textAlign = align;
   ctx.textBaseline = baseline;
   ctx.lineWidth = 3;
   ctx.strokeStyle = theme.halo;
-  ctx.strokeText(text, x, y);
+  ctx.strokeText(str, x, y);
   ctx.fillStyle = tone(color);
-  ctx.fillText(text, x, y);
+  text(ctx, str, x, y);
   ctx.restore();
 }
 
-/** Labels that do not overlap (the orbit drawing, the solar view). place() draws a text at the
- *  first of its spots [x, y, align = 'left'] whose box stays inside `frame` ({ x, y, w, h }; none:
- *  anywhere) and overlaps no box placed before, and returns false when none fits; put() draws
- *  and records one regardless. Boxes are [text, left, top, right, bottom]: the text's width plus
- *  2 px each side, 8 px above and below its middle baseline. */
+/** Labels that do not overlap (web/labels.mjs createPlacer) drawn on ctx: place(texts, spots,
+ *  color) draws the first of the texts (a label, then its shorter forms) at the first spot
+ *  [x, y, align = 'left', anchor] whose box stays inside `frame` ({ x, y, w, h }; none: anywhere)
+ *  and overlaps no box placed before, with a leader line from a spot's anchor, and returns false
+ *  when none fits; near(texts, ax, ay, color, opts) places around an anchor (labels.mjs around);
+ *  put() draws and records one regardless; reserve(box) keeps a box clear. */
 export function labelPlacer(ctx, frame = null) {
-  const boxes = [];
-  const boxOf = (text, x, y, align) => {
-    const wd = ctx.measureText(text).width, left = align === 'right' ? x - wd : x;
-    return [text, left - 2, y - 8, left + wd + 2, y + 8];
+  const p = createPlacer({ measure: (t) => ctx.measureText(t).width, frame });
+  const place = (texts, spots, color) => {
+    const at = p.place(texts, spots);
+    if (!at) return false;
+    if (at.anchor) {
+      const [ax, ay] = at.anchor, [bx, by] = nearestPoint(at.box, ax, ay);
+      ctx.save();
+      ctx.strokeStyle = tone(color);
+      ctx.globalAlpha = 0.7;
+      ctx.lineWidth = 1;
+      ctx.beginPath(); ctx.moveTo(ax, ay); ctx.lineTo(bx, by); ctx.stroke();
+      ctx.restore();
+    }
+    label(ctx, at.text, at.x, at.y, color, at.align);
+    return true;
   };
-  const inFrame = (b) => !frame || (b[1] >= frame.x && b[3] <= frame.x + frame.w && b[2] >= frame.y && b[4] <= frame.y + frame.h);
-  const clear = (b) => !boxes.some((p) => b[1] < p[3] && p[1] < b[3] && b[2] < p[4] && p[2] < b[4]);
   return {
-    boxes,
-    put(text, x, y, color, align = 'left') {
-      boxes.push(boxOf(text, x, y, align));
-      label(ctx, text, x, y, color, align);
+    boxes: p.boxes, reserve: p.reserve, fits: p.fits,
+    put(str, x, y, color, align = 'left') {
+      p.put(str, x, y, align);
+      label(ctx, str, x, y, color, align);
     },
-    place(text, spots, color) {
-      for (const [x, y, align = 'left'] of spots) {
-        const b = boxOf(text, x, y, align);
-        if (!inFrame(b) || !clear(b)) continue;
-        boxes.push(b);
-        label(ctx, text, x, y, color, align);
-        return true;
-      }
-      return false;
-    },
+    place,
+    near: (texts, ax, ay, color, opts) => place(texts, around(ax, ay, opts), color),
   };
 }
 

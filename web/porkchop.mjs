@@ -7,7 +7,7 @@ import { h, selectOf } from './dom.mjs';
 import { formatNumber } from '../wasm/format.mjs';
 import { band, contour, levels, viridis } from './contour.mjs';
 import { dateTicks, isoDate, jdOf } from './dates.mjs';
-import { createPlot, label, labelPlacer, toolbar, GRID, INK, MUTED } from './plot.mjs';
+import { createPlot, label, labelPlacer, text, toolbar, GRID, INK, MUTED } from './plot.mjs';
 
 const PLANETS = ['mercury', 'venus', 'earth', 'mars', 'jupiter', 'saturn', 'uranus', 'neptune', 'pluto'];
 const NAME = (id) => id.charAt(0).toUpperCase() + id.slice(1);
@@ -190,6 +190,7 @@ export function createPorkchop(page, onPick) {
     // Contour lines, every level labelled once where it has room; cells are grid steps.
     const cx = (i) => box.x + (i / (grid.n - 1)) * box.w, cy = (r) => box.y + box.h - (r / (grid.n - 1)) * box.h;
     const labels = labelPlacer(ctx, box);
+    labels.reserve(legendBox(ctx));   // drawn last, over the lines; no label under it
     ctx.lineWidth = 1;
     ctx.strokeStyle = INK;
     ctx.globalAlpha = 0.55;
@@ -243,32 +244,38 @@ export function createPorkchop(page, onPick) {
     for (const [d, t] of dateTicks(grid.j[0], grid.j[1], Math.max(2, box.w / 80))) {
       const x = Math.round(X(d)) + 0.5;
       ctx.beginPath(); ctx.moveTo(x, box.y + box.h); ctx.lineTo(x, box.y + box.h + 4); ctx.stroke();
-      ctx.fillText(t, x, box.y + box.h + 6);
+      text(ctx, t, x, box.y + box.h + 6);
     }
     ctx.textAlign = 'right'; ctx.textBaseline = 'middle';
     for (const [a, t] of dateTicks(grid.j[2], grid.j[3], Math.max(2, box.h / 40))) {
       const y = Math.round(Y(a)) + 0.5;
       ctx.beginPath(); ctx.moveTo(box.x - 4, y); ctx.lineTo(box.x, y); ctx.stroke();
-      ctx.fillText(t, box.x - 6, y);
+      text(ctx, t, box.x - 6, y);
     }
     ctx.strokeStyle = MUTED;
     ctx.strokeRect(box.x + 0.5, box.y + 0.5, box.w, box.h);
     ctx.fillStyle = INK; ctx.textAlign = 'center'; ctx.textBaseline = 'bottom';
-    ctx.fillText(`departure from ${NAME(s.from)}`, box.x + box.w / 2, box.y + box.h + 38);
+    text(ctx, `departure from ${NAME(s.from)}`, box.x + box.w / 2, box.y + box.h + 38);
     ctx.translate(12, box.y + box.h / 2);
     ctx.rotate(-Math.PI / 2);
     ctx.textBaseline = 'middle';
-    ctx.fillText(`arrival at ${NAME(s.to)}`, 0, 0);
+    text(ctx, `arrival at ${NAME(s.to)}`, 0, 0);
     ctx.restore();
   }
+  const legendText = () => `${view.q[1]}, ${view.q[2]}: ${f(view.lv[0], 3)} … ${f(view.lv.at(-1), 3)}`;
+  /** The legend's box: its colour bar and the text under it, right-aligned at the bar's end. */
+  function legendBox(ctx) {
+    const wd = Math.min(180, box.w / 3), tw = ctx.measureText(legendText()).width, right = box.x + box.w - 6;
+    return { x: Math.min(right - wd, right - tw) - 2, y: box.y + 4, w: Math.max(wd, tw) + 4, h: 28 };
+  }
   function legend(ctx) {
-    const { lv, q } = view, wd = Math.min(180, box.w / 3), x0 = box.x + box.w - wd - 6, y0 = box.y + 6;
+    const { lv } = view, wd = Math.min(180, box.w / 3), x0 = box.x + box.w - wd - 6, y0 = box.y + 6;
     lv.forEach((v, k) => {
       const [R, G, B] = viridis(k / Math.max(1, lv.length - 1));
       ctx.fillStyle = `rgb(${R},${G},${B})`;
       ctx.fillRect(x0 + (k * wd) / lv.length, y0, wd / lv.length + 0.5, 8);
     });
-    label(ctx, `${q[1]}, ${q[2]}: ${f(lv[0], 3)} … ${f(lv.at(-1), 3)}`, x0 + wd, y0 + 18, INK, 'right');
+    label(ctx, legendText(), x0 + wd, y0 + 18, INK, 'right');
   }
 
   // Hover: the nearest node's values; click: that transfer.

@@ -51,18 +51,30 @@ export function paintSolar(ctx, w, h, { P, scale, jd, bodies, paths, n, earth, p
   });
   ctx.fillStyle = tone('#f59e0b');
   ctx.beginPath(); ctx.arc(cx, cy, 6, 0, 7); ctx.fill();
-  // The Sun's, the MOID's and the scale's labels first, so no body's name is written over them.
+  // The scale's, the Sun's and the MOID's labels first, so no body's name is written over them;
+  // every body's dot is kept clear of labels; a label pushed away from its anchor has a leader
+  // line, and one that finds no room is left out (web/labels.mjs).
   const labels = labelPlacer(ctx, { x: 0, y: 0, w, h });
-  labels.put(`${isoDate(jd)} · sizes not to scale · ${formatNumber(1 / scale * 100, { sig: 2 })} au per 100 px`, 8, h - 12, MUTED);
-  labels.put('Sun', cx + 8, cy + 10, MUTED);
+  const at = bad ? [] : bodies.map((b, k) => [sx(pos[3 * k], pos[3 * k + 1]), sy(pos[3 * k], pos[3 * k + 1], pos[3 * k + 2])]);
+  for (const [x, y] of at) labels.reserve({ x: x - 4, y: y - 4, w: 8, h: 8 });
+  labels.reserve({ x: cx - 6, y: cy - 6, w: 12, h: 12 });
+  const scaleText = `${formatNumber(1 / scale * 100, { sig: 2 })} au per 100 px`;
+  labels.place([`${isoDate(jd)} · sizes not to scale · ${scaleText}`, `${isoDate(jd)} · not to scale · ${scaleText}`], [[8, h - 12]], MUTED);
+  labels.near('Sun', cx, cy, MUTED, { gap: 10, first: [cx + 8, cy + 10] });
   if (moid.ok) {
     const o = moid.outputs, q = [o.x1_km, o.y1_km, o.z1_km, o.x2_km, o.y2_km, o.z2_km].map((v) => v / auKm);
     ctx.strokeStyle = INK; ctx.lineWidth = 2.5;
     ctx.beginPath(); ctx.moveTo(sx(q[0], q[1]), sy(...q)); ctx.lineTo(sx(q[3], q[4]), sy(q[3], q[4], q[5])); ctx.stroke();
-    // The label outward from the Sun, clear of the crowded middle, and kept inside the canvas.
-    const px = sx(q[3], q[4]), py = sy(q[3], q[4], q[5]), d = Math.hypot(px - cx, py - cy) || 1;
-    const text = `MOID ${au(o.moid_au)}`, tw = ctx.measureText(text).width + 6, lx = px + (40 * (px - cx)) / d;
-    labels.put(text, px < cx ? Math.max(tw, lx) : Math.min(w - tw, lx), py + (40 * (py - cy)) / d, INK, px < cx ? 'right' : 'left');
+    // The label outward from the Sun, clear of the crowded middle, with a leader line to the
+    // segment; nearer or shorter where that leaves the canvas.
+    const px = sx(q[3], q[4]), py = sy(q[3], q[4], q[5]), d = Math.hypot(px - cx, py - cy) || 1, ux = (px - cx) / d, uy = (py - cy) / d;
+    const side = ux < 0 ? 'right' : 'left', spots = [];
+    for (const r of [40, 60, 24, 84]) for (const tilt of [0, 0.5, -0.5]) {
+      const a = Math.atan2(uy, ux) + tilt;
+      spots.push([px + r * Math.cos(a), py + r * Math.sin(a), side, [px, py]]);
+    }
+    const text = `MOID ${au(o.moid_au)}`;
+    labels.place(text, spots, INK) || labels.near(text, px, py, INK, { gap: 12, rings: [20, 40, 64] }) || labels.place('MOID', spots, INK);
   }
   if (transfer) {
     const a = transfer.arc;
@@ -72,21 +84,28 @@ export function paintSolar(ctx, w, h, { P, scale, jd, bodies, paths, n, earth, p
     ctx.stroke();
     const [x, y, z] = transfer.end;
     ctx.beginPath(); ctx.arc(sx(x, y), sy(x, y, z), 6, 0, 7); ctx.stroke();
-    labels.place(transfer.text, [[sx(x, y) + 9, sy(x, y, z) + 12], [sx(x, y) - 9, sy(x, y, z) + 12, 'right']], INK);
+    labels.place(transfer.text, [[sx(x, y) + 9, sy(x, y, z) + 12], [sx(x, y) - 9, sy(x, y, z) + 12, 'right']], INK) || labels.near(transfer.text, sx(x, y), sy(x, y, z), INK);
   }
-  if (bad) return;
-  ctx.lineWidth = 1;
-  bodies.forEach(([, name, color, small], k) => {
-    ctx.strokeStyle = ctx.fillStyle = tone(color);
-    ctx.globalAlpha = 0.5;
-    ctx.beginPath();
-    trails.forEach((t, i) => ctx[i ? 'lineTo' : 'moveTo'](sx(t[3 * k], t[3 * k + 1]), sy(t[3 * k], t[3 * k + 1], t[3 * k + 2])));
-    ctx.stroke();
-    ctx.globalAlpha = 1;
-    const x = sx(pos[3 * k], pos[3 * k + 1]), y = sy(pos[3 * k], pos[3 * k + 1], pos[3 * k + 2]);
-    ctx.beginPath(); ctx.arc(x, y, small ? 3 : 4.5, 0, 7); ctx.fill();
-    labels.place(name, [[x + 6, y - 7], [x + 6, y + 8], [x - 6, y - 7, 'right'], [x - 6, y + 8, 'right']], color);
-  });
+  if (!bad) {
+    ctx.lineWidth = 1;
+    bodies.forEach(([, , color, small], k) => {
+      ctx.strokeStyle = ctx.fillStyle = tone(color);
+      ctx.globalAlpha = 0.5;
+      ctx.beginPath();
+      trails.forEach((t, i) => ctx[i ? 'lineTo' : 'moveTo'](sx(t[3 * k], t[3 * k + 1]), sy(t[3 * k], t[3 * k + 1], t[3 * k + 2])));
+      ctx.stroke();
+      ctx.globalAlpha = 1;
+      const [x, y] = at[k];
+      ctx.beginPath(); ctx.arc(x, y, small ? 3 : 4.5, 0, 7); ctx.fill();
+    });
+    // The Earth's and Halley's names first (Question 4's pair), further out with a leader line
+    // where need be; then the others', beside their dots or not at all.
+    const pair = (k) => bodies[k][0] === 'earth' || bodies[k][0] === 'halley';
+    for (const k of bodies.map((_, i) => i).sort((a, b) => pair(b) - pair(a))) {
+      const [, name, color] = bodies[k], [x, y] = at[k];
+      labels.place(name, [[x + 6, y - 7], [x + 6, y + 8], [x - 6, y - 7, 'right'], [x - 6, y + 8, 'right']], color) || (pair(k) && labels.near(name, x, y, color, { gap: 10, rings: [16, 30] }));
+    }
+  }
 }
 
 /** The Earth–Halley distance chart: ca ({ jds, d, jd, min }, solar3d.mjs' closestApproach), the

@@ -6,7 +6,7 @@
 import { h, selectOf } from './dom.mjs';
 import { formatNumber } from '../wasm/format.mjs';
 import { inWords } from './words.mjs';
-import { createPlot, drawAxes, arrow, label, toolbar, tone, centralBody, COLORS, INK, MUTED } from './plot.mjs';
+import { createPlot, drawAxes, arrow, label, labelPlacer, toolbar, tone, centralBody, isDark, paper, COLORS, INK, MUTED } from './plot.mjs';
 import { polarDegrees } from './angle.mjs';
 
 /** The panels the drawing draws: [problem id, title]. */
@@ -20,6 +20,10 @@ const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a
 const unit3 = (a) => { const n = Math.hypot(...a); return a.map((x) => x / n); };
 const vec = (src, pre, suf) => ['x', 'y', 'z'].map((a) => src[pre + a + suf]);
 const polar = (x, y) => formatNumber(polarDegrees(x, y), { digits: 1 });
+const phaseText = (deg) => `${formatNumber(deg, { digits: 1 })}°`;
+// The central body drawn neutral, so that a low orbit in the first (blue) orbit colour, 300 km
+// above the Earth and a pixel or two off its edge, shows against it in both themes.
+const BODY = { light: '#c3cad2', dark: '#4a5561' };
 
 /** app: { calc, spec(id), addOrbits(title, [{ name, def }], body) → error text or '' }. */
 export function createTransferPlot(app) {
@@ -89,10 +93,14 @@ export function createTransferPlot(app) {
         // A plane change (di_deg) is made with the burn at the larger radius.
         const di = inputs.di_deg ? ` with Δi = ${f(inputs.di_deg, 4)}°` : '';
         sc.burns.push([up ? r1 : -r1, up ? 1 : -1, o.dv1_kms, 'ΔV₁', up ? '' : di], [up ? -r2 : r2, up ? 1 : -1, o.dv2_kms, 'ΔV₂', up ? di : '']);
+        // The phase angle θ_ph: how far the target on orbit 2 leads the chaser at departure
+        // (prograde, counter-clockwise here), so that it reaches the apse opposite the departure
+        // as the chaser does (Curtis 3rd ed. §6.10): the chaser departs at 0° raising, 180° lowering.
+        if (Number.isFinite(o.phase_deg)) sc.phase = { from: up ? 0 : Math.PI, deg: o.phase_deg, r1, r2 };
       }
       // Prograde at (x, 0) on a conic about the focus is +y for x > 0 and −y for x < 0.
       sc.burns = sc.burns.map(([x, sign, dv, name, more = '']) => ({ x, y: 0, d: [0, Math.sign(x) * sign], len: dv, name, text: `${name} = ${f(dv, 4)} km/s${more}` }));
-      sc.text = `${title} around ${body} (radius ${f(c.radius_km)} km): circular orbits r₁ = ${f(r1, 6)} km and r₂ = ${f(r2, 6)} km${bi ? `, via r_b = ${f(o.rb_km, 6)} km` : ''}; ${sc.burns.map((b) => b.text).join(', ')}; total ΔV = ${f(o.dv_kms, 4)} km/s; time of flight ${f(o.tof_s, 6)} s.`;
+      sc.text = `${title} around ${body} (radius ${f(c.radius_km)} km): circular orbits r₁ = ${f(r1, 6)} km and r₂ = ${f(r2, 6)} km${bi ? `, via r_b = ${f(o.rb_km, 6)} km` : ''}; ${sc.burns.map((b) => b.text).join(', ')}; total ΔV = ${f(o.dv_kms, 4)} km/s; time of flight ${f(o.tof_s, 6)} s${sc.phase ? `; phase angle at departure θ_ph = ${phaseText(sc.phase.deg)} (the target's lead on orbit 2)` : ''}.`;
     } else {
       const lam = shown === 'orbit.lambert';
       const r0 = vec(inputs, lam ? 'r1' : 'r', '_km'), v0 = lam ? vec(o, 'v1', '_kms') : vec(inputs, 'v', '_kms');
@@ -149,36 +157,84 @@ export function createTransferPlot(app) {
     drawAxes(ctx, { w, h: ht, box, x0: cx - box.w / 2 / s, x1: cx + box.w / 2 / s, y0: cy - box.h / 2 / s, y1: cy + box.h / 2 / s, sx: X, sy: Y, xUnit: 'x, km', yUnit: 'y, km' });
     ctx.save();
     ctx.beginPath(); ctx.rect(box.x, box.y, box.w, box.h); ctx.clip();
-    centralBody(ctx, X(0), Y(0), scene.R * s, scene.body === 'Sun');
-    for (const k of scene.curves) {
-      ctx.strokeStyle = tone(k.color);
-      ctx.lineWidth = 2;
-      ctx.beginPath();
-      for (let i = 0; i < k.pts.length; i += 2) ctx[i ? 'lineTo' : 'moveTo'](X(k.pts[i]), Y(k.pts[i + 1]));
-      ctx.stroke();
+    if (scene.body === 'Sun') centralBody(ctx, X(0), Y(0), scene.R * s, true);
+    else {
+      ctx.fillStyle = isDark() ? BODY.dark : BODY.light;
+      ctx.beginPath(); ctx.arc(X(0), Y(0), Math.max(3, scene.R * s), 0, 2 * Math.PI); ctx.fill();
     }
+    plot.canvas.dataset.body = [X(0), Y(0), Math.max(3, scene.R * s)].map((v) => v.toFixed(1)).join(',');
+    // The curves over a halo of the background, which parts them from the body's disc.
+    const paths = scene.curves.map((k) => {
+      const p = new Path2D();
+      for (let i = 0; i < k.pts.length; i += 2) p[i ? 'lineTo' : 'moveTo'](X(k.pts[i]), Y(k.pts[i + 1]));
+      return p;
+    });
+    ctx.strokeStyle = paper();
+    ctx.lineWidth = 5;
+    for (const p of paths) ctx.stroke(p);
+    ctx.lineWidth = 2;
+    scene.curves.forEach((k, i) => { ctx.strokeStyle = tone(k.color); ctx.stroke(paths[i]); });
+    ctx.restore();
+    // The legend first, then the labels around it (web/labels.mjs), inside the box.
+    const labels = labelPlacer(ctx, box);
+    let y = box.y + 14;
+    labels.put(`${scene.title} around ${scene.body}`, box.x + 8, y, INK);
+    for (const k of scene.curves) {
+      y += 16;
+      ctx.fillStyle = tone(k.color);
+      ctx.fillRect(box.x + 8, y - 1, 14, 3);
+      labels.put(k.name, box.x + 28, y, INK);
+    }
+    if (scene.R * s < 3) labels.put('Body enlarged to be seen', box.x + box.w - 6, box.y + box.h - 10, MUTED, 'right');
+    ctx.save();
+    ctx.beginPath(); ctx.rect(box.x, box.y, box.w, box.h); ctx.clip();
+    if (scene.phase) drawPhase(ctx, scene.phase, X, Y, s, labels);
     // Arrow lengths: in proportion to the largest magnitude shown, at most a fifth of the box.
     const arrows = [...scene.burns.map((b) => ({ ...b, color: C_DV })), ...scene.vectors];
     const big = Math.max(...arrows.map((a) => a.len), 1e-9);
-    for (const a of arrows) {
+    const tips = arrows.map((a) => {
       const px = X(a.x), py = Y(a.y), L = Math.max(16, (0.2 * Math.min(box.w, box.h) * a.len) / big);
       const tx = px + a.d[0] * L, ty = py - a.d[1] * L;
       ctx.fillStyle = tone(a.color);
       ctx.beginPath(); ctx.arc(px, py, 4, 0, 2 * Math.PI); ctx.fill();
       arrow(ctx, px, py, tx, ty, a.color, 2.5);
-      label(ctx, a.text, tx + (tx < px ? -6 : 6), ty + (ty < py ? -8 : 8), a.color, tx < px ? 'right' : 'left');
-      if (scene.vectors.includes(a)) label(ctx, a.name, px - 6, py + 12, a.color, 'right');
+      return [a, px, py, tx, ty];
+    });
+    for (const [a, px, py, tx, ty] of tips) {
+      const side = tx < px ? 'right' : 'left', dx = tx < px ? -6 : 6, dy = ty < py ? -8 : 8;
+      // At the arrow's tip, else across it or beside its base; the value alone where the whole does not fit.
+      const spots = [[tx + dx, ty + dy, side], [tx - dx, ty + dy, side === 'left' ? 'right' : 'left'], [px + dx, py - dy, side], [px - dx, py - dy, side === 'left' ? 'right' : 'left']];
+      if (!labels.place(a.text, spots, a.color)) labels.near([a.text, a.text.replace(/ with .*/, '')], tx, ty, a.color);
+      if (scene.vectors.includes(a)) labels.place(a.name, [[px - 6, py + 12, 'right'], [px + 6, py + 12], [px - 6, py - 12, 'right']], a.color);
     }
     ctx.restore();
-    let y = box.y + 14;
-    label(ctx, `${scene.title} around ${scene.body}`, box.x + 8, y, INK);
-    for (const k of scene.curves) {
-      y += 16;
-      ctx.fillStyle = tone(k.color);
-      ctx.fillRect(box.x + 8, y - 1, 14, 3);
-      label(ctx, k.name, box.x + 28, y, INK);
-    }
-    if (scene.R * s < 3) label(ctx, 'Body enlarged to be seen', box.x + box.w - 6, box.y + box.h - 10, MUTED, 'right');
+  }
+
+  /** The phase angle at departure: the chaser's and the target's radii and the arc between them. */
+  function drawPhase(ctx, { from, deg, r1, r2 }, X, Y, s, labels) {
+    const to = from + (deg * Math.PI) / 180, ox = X(0), oy = Y(0);
+    const rt = Math.max(r1, r2), ra = Math.max(18, 0.3 * rt * s);
+    const color = COLORS[3];
+    ctx.save();
+    ctx.strokeStyle = tone(color);
+    ctx.lineWidth = 1.2;
+    ctx.setLineDash([4, 3]);
+    ctx.beginPath();
+    ctx.moveTo(ox, oy); ctx.lineTo(X(r1 * Math.cos(from)), Y(r1 * Math.sin(from)));
+    ctx.moveTo(ox, oy); ctx.lineTo(X(r2 * Math.cos(to)), Y(r2 * Math.sin(to)));
+    ctx.stroke();
+    ctx.setLineDash([]);
+    // Canvas angles run clockwise (y down): the counter-clockwise arc from `from` to `to`.
+    ctx.beginPath(); ctx.arc(ox, oy, ra, -from, -to, deg > 0); ctx.stroke();
+    // The target at departure, on orbit 2.
+    const tx = X(r2 * Math.cos(to)), ty = Y(r2 * Math.sin(to));
+    ctx.fillStyle = tone(COLORS[2]);
+    ctx.beginPath(); ctx.arc(tx, ty, 4.5, 0, 2 * Math.PI); ctx.fill();
+    ctx.restore();
+    const mid = (from + to) / 2, lx = ox + (ra + 6) * Math.cos(mid), ly = oy - (ra + 6) * Math.sin(mid);
+    const text = `θ_ph = ${phaseText(deg)}`;
+    labels.near(text, lx, ly, color, { gap: 4, first: [lx + (Math.cos(mid) < 0 ? -2 : 2), ly - 6, Math.cos(mid) < 0 ? 'right' : 'left'] });
+    labels.near('target at departure', tx, ty, COLORS[2]);
   }
 
   plot.canvas.addEventListener('pointermove', (e) => {

@@ -47,7 +47,7 @@ export function createWindowPlot(source) {
     // right of the mark, else left, else without the azimuth (on a phone two windows of a day sit
     // about 100 px apart); the readout on hover has it all.
     const labels = labelPlacer(ctx, box);
-    for (const win of wins) labels.boxes.push(['', sx(win.hour) - 7, sy(win.day) - 14, sx(win.hour) + 7, sy(win.day) + 14]);
+    for (const win of wins) labels.reserve({ x: sx(win.hour) - 7, y: sy(win.day) - 14, w: 14, h: 28 });
     for (const win of wins) {
       const x = sx(win.hour), y = sy(win.day), c = win.ok ? tone(C[win.dir]) : MUTED;
       ctx.strokeStyle = ctx.fillStyle = c;

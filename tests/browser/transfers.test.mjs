@@ -261,7 +261,7 @@ test('dark mode and the phone: a dark drawing, no sideways overflow, one finger 
 
 test('the first orbit shows against the Earth it hugs: its line and the disc contrast 3:1, light and dark', async () => {
   // The default Hohmann transfer starts 300 km up, 2 px outside the disc at this size. The disc
-  // is the canvas's most frequent blue (far more pixels than any line); orbit 1 is drawn in
+  // (its centre and radius in the canvas's data-body) is drawn neutral; orbit 1 is drawn in
   // COLORS[0] (web/plot.mjs, with its dark-theme tone). WCAG 2.2 1.4.11 asks 3:1 of graphics.
   const lum = ([r, g, b]) => {
     const c = (v) => ((v /= 255) <= 0.04045 ? v / 12.92 : ((v + 0.055) / 1.055) ** 2.4);
@@ -273,18 +273,13 @@ test('the first orbit shows against the Earth it hugs: its line and the disc con
     await openAll(p.page);
     await p.page.locator('canvas[data-plot="transfer"]').scrollIntoViewIfNeeded();
     await frames(p.page);
+    // The disc's colour halfway from its centre down (the phase angle's lines and arc lie above).
     const disc = await p.page.locator('canvas[data-plot="transfer"]').evaluate((c) => {
-      const { data } = c.getContext('2d').getImageData(0, 0, c.width, c.height);
-      const count = new Map();
-      for (let i = 0; i < data.length; i += 4) {
-        if (data[i + 2] - data[i] < 30) continue;  // not blue: background, grid, text, other lines
-        const k = (data[i] << 16) | (data[i + 1] << 8) | data[i + 2];
-        count.set(k, (count.get(k) ?? 0) + 1);
-      }
-      const [top] = [...count.entries()].sort((a, b) => b[1] - a[1]);
-      return [top[0] >> 16, (top[0] >> 8) & 255, top[0] & 255, top[1]];
+      const [x, y, r] = c.dataset.body.split(',').map(Number), k = c.width / c.clientWidth;
+      const px = c.getContext('2d').getImageData(Math.round(x * k), Math.round((y + r / 2) * k), 1, 1).data;
+      return [px[0], px[1], px[2], Math.PI * (r * k) ** 2];
     });
-    assert.ok(disc[3] > 2000, `${scheme}: the disc's colour covers ${disc[3]} pixels`);
+    assert.ok(disc[3] > 2000, `${scheme}: the disc covers ${disc[3]} pixels`);
     const [hi, lo] = [lum(disc), lum(line)].sort((a, b) => b - a);
     const ratio = (hi + 0.05) / (lo + 0.05);
     assert.ok(ratio >= 3, `${scheme}: orbit 1 against the disc (${disc.slice(0, 3)}) is ${ratio.toFixed(2)}:1`);

@@ -179,13 +179,18 @@ async function labelBoxes(page) {
   const c = page.locator('canvas[data-plot="orbit"]');
   const { w, h } = await c.evaluate((e) => ({ w: e.clientWidth, h: e.clientHeight }));
   const boxes = JSON.parse((await c.getAttribute('data-labels')) ?? '[]');
+  // A text's box, a marker's ('•') and a legend row's (unnamed): no text overlaps another box.
+  const isText = (b) => b[0] && b[0] !== '•';
   for (let i = 0; i < boxes.length; i++) {
     const b = boxes[i];
-    // (A legend row, unnamed here, may run past a phone's edge: an orbit's name can be long.)
-    if (b[0]) assert.ok(b[1] >= 0 && b[2] >= 0 && b[3] <= w && b[4] <= h, `label ${b[0]} at ${b.slice(1)} leaves the ${w} × ${h} canvas`);
-    for (let j = 0; j < i; j++) assert.ok(!overlaps(b, boxes[j]), `"${b[0]}" ${b.slice(1)} overlaps "${boxes[j][0]}" ${boxes[j].slice(1)}`);
+    // (A legend row may run past a phone's edge: an orbit's name can be long; a marker may lie
+    // outside the frame.)
+    if (isText(b)) assert.ok(b[1] >= 0 && b[2] >= 0 && b[3] <= w && b[4] <= h, `label ${b[0]} at ${b.slice(1)} leaves the ${w} × ${h} canvas`);
+    for (let j = 0; j < i; j++) {
+      if (isText(b) || isText(boxes[j])) assert.ok(!overlaps(b, boxes[j]), `"${b[0]}" ${b.slice(1)} overlaps "${boxes[j][0]}" ${boxes[j].slice(1)}`);
+    }
   }
-  return boxes.filter((b) => b[0]).map((b) => b[0]);
+  return boxes.filter(isText).map((b) => b[0]);
 }
 
 test('orbit labels: Earth’s and Halley’s, and four Earth orbits together, do not overlap', async () => {
@@ -196,9 +201,11 @@ test('orbit labels: Earth’s and Halley’s, and four Earth orbits together, do
     await openAll(page);
     await page.getByRole('button', { name: /Earth’s orbit and Halley’s comet/ }).click();
     const sun = await labelBoxes(page);
-    // Both perihelia are labelled (they sit 0.41 AU apart, a label's width at this zoom), and ν.
-    assert.equal(sun.filter((t) => t === 'perihelion').length, 2, `labels: ${sun}`);
-    assert.ok(sun.includes('ν = 0°'), `labels: ${sun}`);
+    // Both perihelia are labelled (they sit 0.41 AU apart, a label's width at this zoom), each with
+    // its ν = 0° (the position marker sits on the perihelion), clear of both markers.
+    assert.equal(sun.filter((t) => /^perihelion/.test(t)).length, 2, `labels: ${sun}`);
+    assert.ok(sun.includes('perihelion, ν = 0°'), `labels: ${sun}`);
+    assert.ok(!sun.includes('ν = 0°'), `labels: ${sun}`);
     await page.locator('.plot-orbit input[type=radio][value=earth]').check();
     const form = page.locator('form[aria-label="Add a catalogue orbit"]');
     for (const name of await form.locator('option').allTextContents()) {

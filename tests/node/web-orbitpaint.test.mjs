@@ -48,7 +48,7 @@ test('the conic, its apsides and ν are drawn where the view maps them, labelled
   const diamond = ctx.calls.find((c) => c[0] === 'moveTo' && Math.abs(c[1] - nu[0]) < 1e-6 && Math.abs(c[2] - (nu[1] - 6)) < 1e-6);
   assert.ok(diamond, 'the diamond’s top corner 6 px above ν’s point');
   const texts = boxes.map((b) => b[0]);
-  assert.deepEqual(texts, ['', 'perigee', 'apogee', 'ν = 90.00°'], 'the legend’s box, then each label placed');
+  assert.deepEqual(texts, ['', '•', '•', '•', 'perigee', 'apogee', 'ν = 90.00°'], 'the legend’s box, the three markers’, then each label placed');
   const { box } = m.V;
   for (const b of boxes.slice(1)) assert.ok(b[1] >= box.x && b[3] <= box.x + box.w && b[2] >= box.y && b[4] <= box.y + box.h, `${b[0]} inside the box`);
   for (let i = 0; i < boxes.length; i++) for (let j = i + 1; j < boxes.length; j++) {
@@ -56,7 +56,8 @@ test('the conic, its apsides and ν are drawn where the view maps them, labelled
     assert.ok(!(l1 < r2 && l2 < r1 && t1 < b2 && t2 < b1), `${boxes[i][0]} and ${boxes[j][0]} overlap`);
   }
   // Each label is next to its marker: perigee's box 7 px right of the periapsis dot.
-  near(boxes[1][1], Math.round(peri[0] + 7 - 2), 1, 'perigee beside its dot');
+  near(boxes[4][1], Math.round(peri[0] + 7 - 2), 1, 'perigee beside its dot');
+  near(boxes[1][1], Math.round(peri[0] - 5), 1, 'the periapsis marker’s box about its dot');
   assert.ok(!ctx.calls.some((c) => c[0] === 'fillText' && /enlarged/.test(c[1])), 'the Earth is big enough here');
   assert.ok(ctx.calls.some((c) => c[0] === 'fillText' && c[1] === 'Question 1 orbit'), 'the legend');
 });
@@ -65,7 +66,9 @@ test('around the Sun the apsides are perihelion and aphelion, and a Sun under 3 
   const au = calc.units().length.find((u) => u.id === 'AU').factor;
   const m = model({ a_km: 17.8 * au, e: 0.967 }, 'sun', 0);
   const boxes = paintOrbits(recordingContext(), 800, 600, m);
-  assert.deepEqual(boxes.map((b) => b[0]).filter((t) => /hel/.test(t)), ['perihelion', 'aphelion']);
+  // ν = 0° is at perihelion: one label says both.
+  assert.deepEqual(boxes.map((b) => b[0]).filter((t) => /hel/.test(t)), ['perihelion, ν = 0°', 'aphelion']);
+  assert.ok(!boxes.some((b) => b[0] === 'ν = 0°'));
   assert.ok(m.R * m.V.view.s < 3);
   const ctx = recordingContext();
   paintOrbits(ctx, 800, 600, m);
