@@ -101,7 +101,9 @@ export function createHyperbolaPlot(calc) {
     const ax = c + 0.8 * L * dir[k][0], ay = 0.8 * L * dir[k][1];
     arrow(ctx, X(ax), Y(ay), X(ax + sign * 0.15 * L * dir[k][0]), Y(ay + sign * 0.15 * L * dir[k][1]), COLORS[1]);
     labels.place('v∞', [[X(ax) + 8, Y(ay) - 8], [X(ax) - 8, Y(ay) - 8, 'right']], COLORS[1]);
-    labels.place(`periapsis ${f(rp, 5)} km`, [[X(rp) + 6, Y(0) + 12], [X(rp) + 6, Y(0) - 12]], INK);
+    // Beside the periapsis, else further out with a leader line (a flyby's Δ label may sit there).
+    const peri = `periapsis ${f(rp, 5)} km`;
+    labels.place(peri, [[X(rp) + 6, Y(0) + 12], [X(rp) + 6, Y(0) - 12]], INK) || labels.near([peri, 'periapsis'], X(rp), Y(0), INK, { gap: 10, rings: [16, 34, 56] });
   }
 
   return { el: plot.el, plot, show, solved: (id, r, inputs) => { if (KIND[id]) show(id, r, inputs); } };
