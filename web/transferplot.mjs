@@ -94,8 +94,9 @@ export function createTransferPlot(app) {
         const di = inputs.di_deg ? ` with Δi = ${f(inputs.di_deg, 4)}°` : '';
         sc.burns.push([up ? r1 : -r1, up ? 1 : -1, o.dv1_kms, 'ΔV₁', up ? '' : di], [up ? -r2 : r2, up ? 1 : -1, o.dv2_kms, 'ΔV₂', up ? di : '']);
         // The phase angle θ_ph: how far the target on orbit 2 leads the chaser at departure
-        // (prograde, counter-clockwise here), so that it reaches the apse opposite the departure
-        // as the chaser does (Curtis 3rd ed. §6.10): the chaser departs at 0° raising, 180° lowering.
+        // (prograde, counter-clockwise here), so that both reach the apse opposite the departure
+        // together: phase_deg = 180° − n₂·t₁₂ (tests/core/test_problems_transfer.cpp). The chaser
+        // departs at 0° when raising, at 180° when lowering.
         if (Number.isFinite(o.phase_deg)) sc.phase = { from: up ? 0 : Math.PI, deg: o.phase_deg, r1, r2 };
       }
       // Prograde at (x, 0) on a conic about the focus is +y for x > 0 and −y for x < 0.

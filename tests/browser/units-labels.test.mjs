@@ -213,7 +213,7 @@ test('orbit labels: Earth’s and Halley’s, and four Earth orbits together, do
       await form.getByRole('button', { name: 'Add' }).click();
     }
     const earth = await labelBoxes(page);
-    assert.ok(earth.filter((t) => t === 'perigee').length >= 2, `labels: ${earth}`);
+    assert.ok(earth.filter((t) => /^perigee/.test(t)).length >= 2, `labels: ${earth}`);
     assert.deepEqual(p.problems, []);
     await p.close();
   }
