@@ -19,7 +19,10 @@ async function boxesOf(page, canvas) {
   await canvas.scrollIntoViewIfNeeded();
   await frames(page);
   await frames(page);
-  return canvas.evaluate((c) => ({ kind: c.dataset.plot, w: c.clientWidth, h: c.clientHeight, boxes: c.labelBoxes ?? null }));
+  return canvas.evaluate((c) => {
+    const [r, g, b] = c.getContext('2d').getImageData(0, 0, 1, 1).data;   // the corner: the theme's background
+    return { kind: c.dataset.plot, w: c.clientWidth, h: c.clientHeight, boxes: c.labelBoxes ?? null, dark: r + g + b < 200 };
+  });
 }
 
 /** The problems of one painted drawing: texts that overlap another or leave the canvas. */
@@ -36,38 +39,47 @@ function faults({ kind, w, h, boxes }, where) {
   return out;
 }
 
-const VIEWS = [
-  ['1280 light', { viewport: { width: 1280, height: 800 }, colorScheme: 'light' }],
-  ['1280 dark', { viewport: { width: 1280, height: 800 }, colorScheme: 'dark' }],
-  ['390 light', { ...PHONE, colorScheme: 'light' }],
-  ['390 dark', { ...PHONE, colorScheme: 'dark' }],
-];
+// One page per width; the theme switched by colour-scheme emulation (the drawings repaint on
+// the change, web/plot.mjs).
+const VIEWS = [['1280', { viewport: { width: 1280, height: 800 } }], ['390', PHONE]];
 
 test('no drawing’s texts overlap or leave the canvas, at 1280 and 390 px, light and dark', async () => {
   const found = [];
-  for (const [where, opts] of VIEWS) {
-    const p = await openPage(env, env.url, opts);
+  for (const [width, opts] of VIEWS) {
+    const p = await openPage(env, env.url, { ...opts, colorScheme: 'light' });
     const { page } = p;
     await ready(page);
     await openAll(page);
-    const seen = new Map();
-    for (const canvas of await page.locator('canvas[data-plot]').all()) {
-      if (!(await canvas.isVisible())) continue;
-      const d = await boxesOf(page, canvas);
-      seen.set(d.kind, d);
-      found.push(...faults(d, where));
+    for (const scheme of ['light', 'dark']) {
+      const where = `${width} ${scheme}`;
+      await page.emulateMedia({ colorScheme: scheme });
+      assert.equal(await page.evaluate(() => matchMedia('(prefers-color-scheme: dark)').matches), scheme === 'dark');
+      const seen = new Map();
+      for (const canvas of await page.locator('canvas[data-plot]').all()) {
+        if (!(await canvas.isVisible())) continue;
+        const d = await boxesOf(page, canvas);
+        assert.equal(d.dark, scheme === 'dark', `${where}: ${d.kind} painted in the other theme`);
+        seen.set(d.kind, d);
+        found.push(...faults(d, where));
+      }
+      for (const kind of DRAWINGS) {
+        assert.ok(seen.get(kind)?.boxes?.length > 0, `${where}: ${kind} painted no text (${seen.get(kind)?.boxes?.length})`);
+      }
+      // The transfer view draws the phase angle at departure (transfer.hohmann's phase_deg).
+      const phase = seen.get('transfer').boxes.map((b) => b.text).find((t) => t.startsWith('θ_ph'));
+      assert.match(phase ?? '', /^θ_ph = -?[\d.]+°$/, `${where}: transfer texts ${seen.get('transfer').boxes.map((b) => b.text)}`);
+      // Question 4 in 3D: the Earth's and Halley's names and the MOID with its value are all written.
+      const solar = seen.get('solar').boxes.map((b) => b.text);
+      for (const want of [/^Earth$/, /^1P\/Halley$/, /^MOID 0\.07\d+ au$/]) assert.ok(solar.some((t) => want.test(t)), `${where}: solar texts ${solar}`);
     }
-    for (const kind of DRAWINGS) {
-      assert.ok(seen.get(kind)?.boxes?.length > 0, `${where}: ${kind} painted no text (${seen.get(kind)?.boxes?.length})`);
-    }
-    // The transfer view draws the phase angle at departure (transfer.hohmann's theta_deg).
-    const phase = seen.get('transfer').boxes.map((b) => b.text).find((t) => t.startsWith('θ_ph'));
-    assert.match(phase ?? '', /^θ_ph = [\d.]+°$/, `${where}: transfer texts ${seen.get('transfer').boxes.map((b) => b.text)}`);
-    // Question 4's planar view: the Earth's and Halley's orbits about the Sun.
+    // Question 4's planar view: the Earth's and Halley's orbits about the Sun, dark then light.
     await page.getByRole('button', { name: /Earth’s orbit and Halley’s comet/ }).click();
-    const sun = await boxesOf(page, page.locator('canvas[data-plot="orbit"]'));
-    assert.ok(sun.boxes.some((b) => b.text.startsWith('perihelion')), `${where}: Sun preset texts ${sun.boxes.map((b) => b.text)}`);
-    found.push(...faults(sun, `${where} (Sun preset)`));
+    for (const scheme of ['dark', 'light']) {
+      await page.emulateMedia({ colorScheme: scheme });
+      const sun = await boxesOf(page, page.locator('canvas[data-plot="orbit"]'));
+      assert.ok(sun.boxes.some((b) => b.text.startsWith('perihelion')), `${width} ${scheme}: Sun preset texts ${sun.boxes.map((b) => b.text)}`);
+      found.push(...faults(sun, `${width} ${scheme} (Sun preset)`));
+    }
     assert.deepEqual(p.problems, []);
     await p.close();
   }
