@@ -1,27 +1,21 @@
 // The page: builds the panels, homework tables and drawings from the core's schema, keeps the
 // whole state in the URL hash, and offers the embed, share and print views. start(load) takes a
 // function resolving to the Apsis facade (entry.mjs supplies it).
-import { h, selectOf, copyText, flash } from './dom.mjs';
+import { h } from './dom.mjs';
 import { createPanel } from './form.mjs';
-import { parseHash, serializeHash, embedTarget, exerciseWanted } from './state.mjs';
+import { serializeHash, embedTarget, exerciseWanted } from './state.mjs';
+import { readState, pageEntries, hashWriter } from './pagestate.mjs';
 import { repaintAll } from './plot.mjs';
 import { watchScrollers } from './scrollhint.mjs';
 import { addSlideExamples } from './slides.mjs';
-import { PARTS, QUESTIONS, KEYWORDS, chaptersFor, assertPart, assertRegistry } from './parts.mjs';
+import { PARTS, QUESTIONS, KEYWORDS, chaptersFor, assertRegistry } from './parts.mjs';
 import { renderContents, bindContents } from './nav.mjs';
 import { embedControl } from './embedthis.mjs';
 import { addClockTimes } from './clock.mjs';
 import { printOnly, handoutDialog, markWholeParts } from './printing.mjs';
-
-const THEMES = [['auto', 'Theme: system'], ['light', 'Theme: light'], ['dark', 'Theme: dark']];
-
-/** Sets <html data-theme> (style.css and plot.mjs read it) and repaints the drawings. The choice
- *  lasts for this visit: the page stores nothing, and a link should not force a theme. */
-function setTheme(t) {
-  if (t === 'auto') delete document.documentElement.dataset.theme;
-  else document.documentElement.dataset.theme = t;
-  repaintAll();
-}
+import { takeOver } from './takeover.mjs';
+import { createBuilder, startAt } from './chapters.mjs';
+import { createPageTools } from './pagetools.mjs';
 
 /** Exercise mode on <html> (style.css; web/head.mjs sets it before the first paint from the same
  *  link) and on <body>, as it was. */
@@ -30,8 +24,6 @@ function showExercise(on) {
   document.body.classList.toggle('exercise', on);
 }
 
-// The page's own permalink keys; each part declares its own (parts.mjs stateKeys).
-const PAGE_KEYS = new Set(['exercise', 'c', 'embed', 'student', 'at']);
 // The parts of the first chapter that index.html holds ahead (scripts/prerender.mjs): what a
 // first screen shows, on a desktop too (the first panel is taller than a 1280 × 900 screen).
 const FIRST_VIEW = 1;
@@ -77,8 +69,6 @@ function memoSolve(calc, size = 64) {
   };
 }
 
-const nextTask = () => new Promise((resolve) => setTimeout(resolve, 0));
-
 async function buildPage(rawCalc, live, prerender) {
   const calc = { ...rawCalc, solve: memoSolve(rawCalc) };
   // The first view may be in the HTML already (scripts/prerender.mjs): the page then builds it
@@ -86,8 +76,6 @@ async function buildPage(rawCalc, live, prerender) {
   const embedWanted = embedTarget(location.search, location.hash);
   const pre = live.hasAttribute('data-prerendered') && !embedWanted;
   const root = pre ? live.cloneNode(false) : live;
-  let hashTimer = 0;
-  let written = location.hash.slice(1);
   const problems = calc.problems();
   const units = calc.units();
   const catalogueSites = calc.sites();
@@ -99,14 +87,9 @@ async function buildPage(rawCalc, live, prerender) {
   const chapters = chaptersFor(problems);
   assertRegistry(PARTS, problems.map((p) => p.id), chapters);
 
-  // The permalink, read once: only keys this page knows (see state.mjs for the defences): the
-  // page's own, each panel's inputs and output units, and each part's (parts.mjs stateKeys).
-  const knownKeys = new Set(PAGE_KEYS);
-  for (const p of problems) {
-    for (const i of p.inputs) knownKeys.add(`${p.id}:${i.key}`);
-    for (const o of p.outputs) knownKeys.add(`${p.id}:o.${o.key}`);
-  }
-  const state = parseHash(location.hash, (k) => knownKeys.has(k) || PARTS.some((p) => p.stateKeys?.(k)));
+  // The permalink, read once (web/pagestate.mjs), and written back a moment after each change.
+  const state = readState(location.hash, problems, PARTS);
+  const hash = hashWriter(entries);
   const embed = embedWanted;
   // An assignment to answer (the SCORM package's page in its LMS, or a handout's link: asg and
   // student) takes the page's place; web/assignmode.mjs loads only then.
@@ -157,10 +140,10 @@ async function buildPage(rawCalc, live, prerender) {
       if (Number.isFinite(nu)) inputs.nu_deg = nu;
       return calc.solve('orbit.shape', inputs);
     },
-    changed: () => scheduleHash(),
+    changed: () => hash.schedule(),
     sitesChanged() {
       for (const inst of built.values()) inst.update?.('sites');
-      scheduleHash();
+      hash.schedule();
     },
     async addOrbit(spec, result, inputs = {}) {
       await page.need('plot:orbit');
@@ -172,7 +155,7 @@ async function buildPage(rawCalc, live, prerender) {
       app.orbits.push({ name: n ? `${spec.title} ${n + 1}` : spec.title, body, def: { p_km: o.p_km, e: o.e }, nu_deg: Number.isFinite(o.nu_deg) ? o.nu_deg : 0, marks });
       app.orbitPlot?.setBody(body);
       app.orbitPlot?.el.scrollIntoView({ behavior: 'smooth', block: 'nearest' });
-      scheduleHash();
+      hash.schedule();
     },
   };
 
@@ -180,7 +163,7 @@ async function buildPage(rawCalc, live, prerender) {
   const built = new Map();   // part key → instance, in the order built
   const solvedListeners = [];
   const panelCtx = {
-    calc, units, onChange: () => scheduleHash(), addOrbit: app.addOrbit, onUnit: (dim, unit, pid) => panels.get(pid)?.setOutputUnit(dim, unit),
+    calc, units, onChange: () => hash.schedule(), addOrbit: app.addOrbit, onUnit: (dim, unit, pid) => panels.get(pid)?.setOutputUnit(dim, unit),
     onSolved: (...a) => { for (const f of solvedListeners) f(...a); },
     // The page's constants preset, every panel's unless its own menu overrides it (form.mjs).
     preset: () => preset,
@@ -193,7 +176,7 @@ async function buildPage(rawCalc, live, prerender) {
     calc, units, app, panels, specs: byId, state,
     spec: (id) => byId.get(id),
     preset: () => preset,
-    changed: () => scheduleHash(),
+    changed: () => hash.schedule(),
     /** Every panel's solve (or clear) from now on: f(id, result, inputs). */
     onSolved: (f) => solvedListeners.push(f),
     /** A part already built, or null. */
@@ -246,35 +229,11 @@ async function buildPage(rawCalc, live, prerender) {
   /** What ?embed= may name besides a problem: the drawings and tables (plot:…, table:…). */
   const embedNames = () => [...descriptors.values()].filter((x) => !x.panel).flatMap((x) => x.embeds ?? [x.key]);
   const sections = new Map();
-  // Each part's place in its section, until it is built.
-  const slots = new Map([...descriptors.keys()].map((k) => [k, document.createComment(k)]));
-
-  /** Builds a part (once): creates it, checks its interface, applies the permalink to it and
-   *  puts it in its chapter's section (a part that is not a panel in a block with its title). */
-  const building = new Map();
-  const opened = new Map(), wholes = new Map();   // chapter id → its first part built, all of it built
+  // Building the parts, a chapter when it is opened (web/chapters.mjs).
+  const { slots, buildPart, openChapter, buildAll, chapterOf, placeOf, opened, wholes } = createBuilder(descriptors, sections, built, page, state, embed);
   let atKey = null;   // the link's place (at=), null at the top of the page
   const firstKey = () => [...descriptors.keys()][0];
-  function buildPart(d) {
-    if (built.has(d.key)) return Promise.resolve(built.get(d.key));
-    if (building.has(d.key)) return building.get(d.key);
-    const slot = slots.get(d.key);
-    const done = Promise.resolve(d.create(page)).then((inst) => {
-      assertPart(d.key, inst);
-      inst.applyState?.(state);
-      const el = d.panel ? inst.el : h('div', { class: 'block', 'data-part': d.key }, h('h3', { text: d.title }), d.intro ? h('p', { class: 'summary', text: d.intro }) : null, inst.el,
-        embed ? null : embedControl(d.embeds ?? [d.key], `Apsis: ${d.title}`));
-      if (slot.parentNode) slot.replaceWith(el);
-      else sections.get(d.chapter)?.append(el);
-      built.set(d.key, inst);
-      building.delete(d.key);
-      // The trace of what was built (tests/browser/contents.test.mjs; npm run bench).
-      performance.mark(`apsis:part:${d.key}`);
-      return inst;
-    });
-    building.set(d.key, done);
-    return done;
-  }
+
 
   if (embed && !embed.includes(':')) {
     document.body.classList.add('embed');
@@ -286,41 +245,19 @@ async function buildPage(rawCalc, live, prerender) {
     performance.mark('apsis:ready');
   } else {
     const header = document.querySelector('header.site');
-    const presetSel = selectOf([...presetLabels], preset, { id: 'preset', 'data-global': 'constants' });
-    // Shown while a panel's own menu overrides the page's preset: choosing any preset (the page's
-    // own too, which a menu showing it could not fire) then applies it to every panel.
-    // (In the menu only then: a menu is as wide as its longest option, hidden or not.)
-    const mixed = h('option', { value: '', disabled: true });
-    presetSel.addEventListener('change', () => setPreset(presetSel.value));
-    const share = h('button', { type: 'button', class: 'small', text: 'Copy link', onclick: async () => { writeHash(); flash(share, (await copyText(location.href)) ? 'Link copied' : 'Copy failed'); } });
-    const presetInfo = h('p', { class: 'preset-info', id: 'preset-info' });
-    const themeSel = selectOf(THEMES, 'auto', { id: 'theme', 'aria-label': 'Colour theme' });
-    themeSel.addEventListener('change', () => setTheme(themeSel.value));
-    const exBox = h('input', { type: 'checkbox', id: 'exercise', checked: exercise, onchange: () => setExercise(exBox.checked) });
-    const exLink = h('button', { type: 'button', class: 'small', id: 'exercise-link', text: 'Copy exercise link', onclick: async () => { writeHash(); flash(exLink, (await copyText(exerciseLink())) ? 'Link copied' : 'Copy failed'); } });
-    const blank = h('button', { type: 'button', class: 'small', id: 'blank', text: 'Blank start', onclick: () => { for (const p of panels.values()) p.clear(); scheduleHash(); } });
-    // On a phone the header's controls sit behind this menu button (web/style.css), so the first
-    // screen shows the calculator; on a wider screen the button is hidden and they are shown.
-    const toggle = h('button', { type: 'button', class: 'small tools-toggle noprint', 'aria-expanded': 'false', 'aria-controls': 'page-tools', text: 'Settings',
-      onclick: () => { const open = header.classList.toggle('tools-open'); toggle.setAttribute('aria-expanded', String(open)); } });
-    const tools = h('div', { class: 'page-tools noprint', id: 'page-tools' }, h('label', { for: 'preset', text: 'Constants ' }), presetSel,
-      share, h('button', { type: 'button', class: 'small', 'aria-haspopup': 'dialog', text: 'Print handout', onclick: () => handout().open() }), themeSel,
-      h('span', { class: 'ex-toggle' }, exBox, h('label', { for: 'exercise', text: ' Exercise mode' })), exLink, blank);
+    // The header's controls (web/pagetools.mjs).
+    const { toggle, tools, info: presetInfo, show } = createPageTools(header, calc.presets(), preset, exercise, {
+      preset: setPreset, exercise: setExercise,
+      link: () => { hash.write(); return location.href; },
+      exerciseLink: () => { hash.write(); return exerciseLink(); },
+      blank: () => { for (const p of panels.values()) p.clear(); hash.schedule(); },
+      handout: () => handout().open(),
+    });
     // The skip link moves focus without touching the hash (a changed hash reloads the page state).
     root.tabIndex = -1;
     const skip = h('a', { class: 'skip', href: '#app', text: 'Skip to the calculator', onclick: (e) => { e.preventDefault(); root.focus(); root.scrollIntoView(); } });
     if (!pre) { header.append(toggle, tools, presetInfo); document.body.prepend(skip); }
-    const describePreset = () => { presetInfo.textContent = calc.presets().find((p) => p.id === preset)?.description ?? ''; };
-    describePreset();
-    app.setPresetSelect = (v) => {
-      const own = [...panels.values()].filter((p) => p.preset !== null && p.preset !== v).length;
-      mixed.textContent = `Mixed: ${own} panel${own === 1 ? ' has its' : 's have their'} own`;
-      if (own && !mixed.parentNode) presetSel.append(mixed);
-      if (!own) mixed.remove();
-      // By the options' selected (the prerender's DOM, scripts/prerender.mjs, has no value setter).
-      [...presetSel.options].find((o) => o.value === (own ? '' : v)).selected = true;
-      describePreset();
-    };
+    app.setPresetSelect = (v) => show(v, [...panels.values()].filter((p) => p.preset !== null && p.preset !== v).length);
     solvedListeners.push(() => app.setPresetSelect(preset));
 
     // The contents (nav.mjs) and one section per chapter, its parts' places kept by comments
@@ -356,14 +293,14 @@ async function buildPage(rawCalc, live, prerender) {
         const firstView = [...descriptors.values()].filter((x) => x.chapter === chapters[0].id).slice(0, FIRST_VIEW);
         for (const d of firstView) (await buildPart(d)).panel?.buildWork();
         if (prerender) return { header: [toggle, tools, presetInfo], skip, main: root };
-        takeOver([[document.querySelector('a.skip'), skip], [header.querySelector('.tools-toggle'), toggle], [header.querySelector('.page-tools'), tools], [header.querySelector('#preset-info'), presetInfo], [live, root]]);
+        takeOver(live, panels, [[document.querySelector('a.skip'), skip], [header.querySelector('.tools-toggle'), toggle], [header.querySelector('.page-tools'), tools], [header.querySelector('#preset-info'), presetInfo], [live, root]]);
         // In exercise mode the work is the student's to ask for: the HTML's goes (web/head.mjs
         // kept it hidden until now).
         if (exercise) for (const d of firstView) (await buildPart(d)).panel?.dropWork();
       }
       // The chapter of the link's place (at=, or an old #chapter / #p-problem anchor), else the
       // first: its first part goes on screen at once, the rest of it task by task.
-      const at = startAt();
+      const at = startAt(state, location.hash, descriptors, sections);
       const chapter = chapterOf(at) ?? chapters[0].id;
       await openChapter(chapter, at !== chapter ? at : null, () => performance.mark('apsis:first-result'));
       await wholes.get(chapter);
@@ -393,76 +330,6 @@ async function buildPage(rawCalc, live, prerender) {
   }
   if (embed) postHeight();
 
-  /** Puts the first view built here in place of the one the HTML holds ([old, new] pairs), in
-   *  one task, so nothing moves: <html data-takeover> says "same" when every pair was equal
-   *  (tests/browser/prerender.test.mjs), else which one was not. What a reader typed into the
-   *  HTML's fields before the script ran is carried over, and the focus stays where it was. */
-  function takeOver(pairs) {
-    // The HTML parser joins adjacent text nodes ("Hohmann transfer", " "): so does normalize().
-    for (const [, b] of pairs) b.normalize();
-    const differ = pairs.filter(([a, b]) => !a || !a.isEqualNode(b)).map(([a, b]) => `${(a ?? b).id || (a ?? b).className || (a ?? b).tagName} (${a ? firstDifference(a, b) : 'missing'})`);
-    document.documentElement.dataset.takeover = differ.length ? `differs: ${differ.join(', ')}` : 'same';
-    const typed = [];
-    for (const el of live.querySelectorAll('[data-problem] [data-input]')) {
-      const moved = el.type === 'checkbox' ? el.checked !== el.defaultChecked : el.tagName === 'SELECT' ? [...el.options].some((o) => o.selected !== o.defaultSelected) : el.value !== el.defaultValue;
-      if (moved) typed.push([el.closest('[data-problem]').dataset.problem, el.dataset.input, el.type === 'checkbox' ? String(el.checked) : el.value]);
-    }
-    const focused = document.activeElement?.id;
-    for (const [a, b] of pairs) if (a) a.replaceWith(b); else if (b.classList.contains('skip')) document.body.prepend(b);
-    if (focused) document.getElementById(focused)?.focus({ preventScroll: true });
-    const touched = new Set();
-    for (const [pid, key, v] of typed) { panels.get(pid)?.fields.get(key)?.set(v); touched.add(pid); }
-    for (const pid of touched) panels.get(pid)?.solve();
-  }
-
-  /** The place a link names: at=<part or chapter>, or an old anchor (#launch, #p-orbit.kepler). */
-  function startAt() {
-    const at = state.get('at');
-    if (at && (descriptors.has(at) || sections.has(at))) return at;
-    let old = '';
-    try { old = decodeURIComponent(location.hash.slice(1)); } catch { /* a malformed %-escape names no anchor */ }
-    if (sections.has(old)) return old;
-    if (old.startsWith('p-') && descriptors.has(old.slice(2))) return old.slice(2);
-    return null;
-  }
-  function chapterOf(key) {
-    if (!key) return null;
-    return sections.has(key) ? key : descriptors.get(key)?.chapter ?? null;
-  }
-  /** The element a key names: a part's (its block or panel), or a chapter's section. */
-  function placeOf(key) {
-    if (sections.has(key)) return sections.get(key);
-    const inst = built.get(key);
-    return inst ? (descriptors.get(key).panel ? inst.el : inst.el.closest('.block') ?? inst.el) : null;
-  }
-
-  /** Builds a chapter (once): `first` (a part of it, or its first part) now, the rest one part
-   *  per task so the page stays responsive; firstDone() runs once that first part is on screen.
-   *  Resolves when the first part is built; the section gets data-built when all are. */
-  function openChapter(id, first = null, firstDone = null) {
-    if (opened.has(id)) return opened.get(id);
-    const mine = [...descriptors.values()].filter((d) => d.chapter === id);
-    // The part navigated to first, else the chapter's first panel (a reader opening "Launch"
-    // meets a panel first), else its first part.
-    const head = (first && descriptors.get(first)) || mine.find((d) => d.panel) || mine[0];
-    const section = sections.get(id);
-    let whole;
-    const ready = (head ? buildPart(head) : Promise.resolve()).then(() => {
-      firstDone?.();
-      performance.mark(`apsis:chapter:${id}`);
-      whole = (async () => {
-        for (const d of mine) {
-          await nextTask();
-          await buildPart(d);
-        }
-        section.dataset.built = '';
-      })();
-    });
-    opened.set(id, ready);
-    wholes.set(id, ready.then(() => whole));
-    return ready;
-  }
-
   /** The "Print handout" dialog (printing.mjs), made when first opened: the homework's questions
    *  and the chapters; what is picked is built, then printed. */
   let handoutBox = null;
@@ -480,13 +347,6 @@ async function buildPage(rawCalc, live, prerender) {
     return handoutBox;
   }
 
-  /** Every chapter, every part (before printing the handout). */
-  async function buildAll() {
-    // Without waiting a task between parts: the print dialog waits for this, the reader asked.
-    for (const d of descriptors.values()) await buildPart(d);
-    for (const s of sections.values()) s.dataset.built = '';
-  }
-
   /** Navigation (the contents, the search): the part's chapter is built (that part first), the
    *  page scrolls to it and the place is kept in the link (at=). */
   async function go(key) {
@@ -500,7 +360,7 @@ async function buildPage(rawCalc, live, prerender) {
     heading.tabIndex = -1;
     heading.focus({ preventScroll: true });
     atKey = key === firstKey() ? null : key;
-    scheduleHash();
+    hash.schedule();
     // The parts before it are built in the next tasks: it is scrolled to again once they are,
     // unless the reader has scrolled meanwhile.
     const top = el.getBoundingClientRect().top, y = scrollY;
@@ -511,7 +371,7 @@ async function buildPage(rawCalc, live, prerender) {
   function setExercise(on) {
     exercise = on;
     showExercise(on);
-    scheduleHash();
+    hash.schedule();
   }
   /** This page's link with ?exercise: an instructor prepares the inputs, a student opens it. */
   function exerciseLink() {
@@ -528,54 +388,15 @@ async function buildPage(rawCalc, live, prerender) {
     preset = v;
     for (const inst of built.values()) inst.update?.('preset');
     app.setPresetSelect?.(v);
-    scheduleHash();
+    hash.schedule();
   }
 
   // Permalink: every part writes only what differs from the page as it first opens.
   function entries() {
-    const out = embed ? [['embed', embed]] : [];
-    if (exercise && !exerciseWanted(location.search, new Map())) out.push(['exercise', '1']);
-    if (preset !== DEFAULT_PRESET) out.push(['c', preset]);
-    if (atKey) out.push(['at', atKey]);
-    // A part not built yet keeps what the link said for it (nothing is lost by not opening it).
-    for (const d of descriptors.values()) {
-      const inst = built.get(d.key);
-      if (inst) out.push(...(inst.stateEntries?.() ?? []));
-      else for (const [k, v] of state) if (d.panel ? k.startsWith(`${d.key}:`) : d.stateKeys?.(k)) out.push([k, v]);
-    }
-    return out;
+    return pageEntries({ embed, exercise: exercise && !exerciseWanted(location.search, new Map()), preset: preset !== DEFAULT_PRESET && preset, at: atKey }, descriptors, built, state);
   }
 
-  function scheduleHash() {
-    clearTimeout(hashTimer);
-    hashTimer = setTimeout(writeHash, 120);
-  }
-  function writeHash() {
-    clearTimeout(hashTimer);
-    const s = serializeHash(entries());
-    written = s;
-    if (s === location.hash.slice(1)) return;
-    try {
-      history.replaceState(null, '', s ? `#${s}` : location.pathname + location.search);
-    } catch { /* a sandboxed frame may refuse: the state just stays unwritten */ }
-  }
-
-  return { calc, panels, app, parts: built, writeHash, written: () => written };
-}
-
-/** Where two trees first differ, as a path of tag names, for <html data-takeover>. */
-function firstDifference(a, b, path = '') {
-  const here = `${path}/${a.nodeName.toLowerCase()}${a.id ? `#${a.id}` : ''}`;
-  if (a.nodeType !== b.nodeType || a.nodeName !== b.nodeName) return `${here}: ${a.nodeName} vs ${b.nodeName}`;
-  if (a.nodeType !== 1) return a.isEqualNode(b) ? null : `${here}: “${String(a.nodeValue).slice(0, 40)}” vs “${String(b.nodeValue).slice(0, 40)}”`;
-  const names = new Set([...a.getAttributeNames(), ...b.getAttributeNames()]);
-  for (const n of names) if (a.getAttribute(n) !== b.getAttribute(n)) return `${here}[${n}]: ${a.getAttribute(n)} vs ${b.getAttribute(n)}`;
-  if (a.childNodes.length !== b.childNodes.length) return `${here}: ${a.childNodes.length} vs ${b.childNodes.length} children`;
-  for (let i = 0; i < a.childNodes.length; i++) {
-    const d = firstDifference(a.childNodes[i], b.childNodes[i], here);
-    if (d) return d;
-  }
-  return null;
+  return { calc, panels, app, parts: built, writeHash: hash.write, written: hash.written };
 }
 
 /** An embedded page tells its parent its height ({ apsis: 'height', height, embed }), whenever it
