@@ -1,10 +1,11 @@
 // Homework tables: a sortable table with copy-as CSV / Markdown / LaTeX and CSV download, and the
 // three tables of the assignment (launch sites, launch scenarios, orbit results). Each cell's
 // number comes from calc.solve; the exports carry exactly the text on screen.
-import { h, replaceKids, selectOf, copyText, download, flash } from './dom.mjs';
+import { h, replaceKids, selectOf, download } from './dom.mjs';
 import { formatNumber, readNumber, prettyUnit } from '../wasm/format.mjs';
-import { toCSV, toMarkdown, toLatex } from './export.mjs';
+import { toCSV } from './export.mjs';
 import { putNumber } from './digits.mjs';
+import { copyButtons } from './copybar.mjs';
 import { joinFields, splitFields } from './state.mjs';
 
 /** A table of `columns` ({ key, label, unit, numeric, jd }: jd, a column of Julian dates, keeps
@@ -61,11 +62,7 @@ export function dataTable({ name, caption, columns, onSort }) {
   }
 
   const exportsBar = h('div', { class: 'toolbar noprint', role: 'toolbar', 'aria-label': `Export ${caption}` },
-    [['CSV', toCSV], ['Markdown', toMarkdown], ['LaTeX', toLatex]].map(([fmt, fn]) => {
-      const b = h('button', { type: 'button', class: 'small', 'data-copy': fmt.toLowerCase(), text: `Copy ${fmt}`,
-        onclick: async () => flash(b, (await copyText(fn(model()))) ? 'Copied' : 'Copy failed') });
-      return b;
-    }),
+    copyButtons(model),
     h('button', { type: 'button', class: 'small', 'data-download': 'csv', text: 'Download CSV',
       onclick: () => download(new Blob([toCSV(model())], { type: 'text/csv' }), `${name}.csv`) }));
 

@@ -6,7 +6,7 @@ import assert from 'node:assert/strict';
 import { useDom } from './helpers.mjs';
 
 await useDom();
-const { copyBar } = await import('../../web/copybar.mjs');
+const { copyBar, copyButtons } = await import('../../web/copybar.mjs');
 const { toCSV, toMarkdown, toLatex } = await import('../../web/export.mjs');
 let clip = null;
 Object.defineProperty(globalThis, 'navigator', { configurable: true, value: { clipboard: { writeText: async (t) => { clip = t; } } } });
@@ -41,4 +41,14 @@ test('the full-precision box is what full() reads', () => {
   assert.ok(!bar.full(), 'unticked');
   box.checked = true;
   assert.equal(bar.full(), true);
+});
+
+test('the homework tables’ buttons (no ready test) copy their model as it is when clicked', async () => {
+  let model = { columns: [{ label: 'Site' }, { label: 'Latitude', numeric: true }], rows: [['Kourou', '5.2']] };
+  const [csv, md, tex] = copyButtons(() => model);
+  assert.deepEqual([csv, md, tex].map((b) => b.dataset.copy), ['csv', 'markdown', 'latex']);
+  model = { ...model, rows: [...model.rows, ['Baikonur', '45.9']] };
+  await click(md);
+  assert.equal(clip, toMarkdown(model));
+  assert.match(clip, /Baikonur/);
 });
