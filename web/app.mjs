@@ -16,6 +16,7 @@ import { printOnly, handoutDialog, markWholeParts } from './printing.mjs';
 import { takeOver } from './takeover.mjs';
 import { createBuilder, startAt } from './chapters.mjs';
 import { createPageTools } from './pagetools.mjs';
+import { createAppContext } from './appcontext.mjs';
 
 /** Exercise mode on <html> (style.css; web/head.mjs sets it before the first paint from the same
  *  link) and on <body>, as it was. */
@@ -79,7 +80,6 @@ async function buildPage(rawCalc, live, prerender) {
   const problems = calc.problems();
   const units = calc.units();
   const catalogueSites = calc.sites();
-  const bodies = new Map(calc.bodies().map((b) => [b.id, b]));
   const byId = new Map(problems.map((p) => [p.id, p]));
   const presetIds = calc.presets().map((p) => p.id);
   const DEFAULT_PRESET = presetIds.includes('course') ? 'course' : presetIds[0];
@@ -117,47 +117,8 @@ async function buildPage(rawCalc, live, prerender) {
   // again unless this page is an embed, whose part takes its place below.
   if (!embed) document.documentElement.classList.remove('pre-embed');
 
-  const customSites = [];
-  const lengths = units.length ?? [{ id: 'km', label: 'km', factor: 1 }];
-  const times = units.time ?? [{ id: 's', label: 's', factor: 1 }];
-  const pick = (list, re) => list.find((u) => re.test(u.id) || re.test(u.label)) ?? list.find((u) => u.factor === 1) ?? list[0];
-
-  // The context the parts were written against (orbitplot.mjs, table.mjs, planning.mjs …).
-  const app = {
-    calc, units,
-    preset: () => preset,
-    sites: () => [...catalogueSites, ...customSites],
-    body: (id) => bodies.get(id),
-    customSites,
-    orbits: [],
-    lengthChoices: () => lengths,
-    lengthUnit: (body) => pick(lengths, body === 'sun' ? /^au$/i : /^km$/i),
-    timeUnit: (body) => pick(times, body === 'sun' ? /^(d|day|days)$/i : /^s$/i),
-    outputDigits: (pid, key) => byId.get(pid)?.outputs.find((o) => o.key === key)?.digits,
-    catalogueOrbits: (body) => calc.orbits().filter((o) => o.body === body).map((o) => ({ name: o.name, body: o.body, def: { a_km: o.a_km, e: o.e }, nu_deg: 0 })),
-    solveOrbit(o, nu = o.nu_deg) {
-      const inputs = { ...o.def, body: o.body, constants: preset };
-      if (Number.isFinite(nu)) inputs.nu_deg = nu;
-      return calc.solve('orbit.shape', inputs);
-    },
-    changed: () => hash.schedule(),
-    sitesChanged() {
-      for (const inst of built.values()) inst.update?.('sites');
-      hash.schedule();
-    },
-    async addOrbit(spec, result, inputs = {}) {
-      await page.need('plot:orbit');
-      const o = result.outputs;
-      const body = result.constants?.body === 'sun' ? 'sun' : 'earth';
-      const n = app.orbits.filter((x) => x.name.startsWith(spec.title)).length;
-      // The points a problem gives by true anomaly (orbit.two_points' ν₁ and ν₂) are marked.
-      const marks = ['nu1_deg', 'nu2_deg'].filter((k) => Number.isFinite(inputs[k])).map((k, i) => ({ name: `point ${i + 1}`, nu_deg: inputs[k] }));
-      app.orbits.push({ name: n ? `${spec.title} ${n + 1}` : spec.title, body, def: { p_km: o.p_km, e: o.e }, nu_deg: Number.isFinite(o.nu_deg) ? o.nu_deg : 0, marks });
-      app.orbitPlot?.setBody(body);
-      app.orbitPlot?.el.scrollIntoView({ behavior: 'smooth', block: 'nearest' });
-      hash.schedule();
-    },
-  };
+  // The context the parts were written against (web/appcontext.mjs).
+  const app = createAppContext(calc, units, byId, { preset: () => preset, changed: () => hash.schedule(), need: (k) => page.need(k), parts: () => built.values() });
 
   const panels = new Map();
   const built = new Map();   // part key → instance, in the order built
