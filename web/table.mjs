@@ -8,24 +8,38 @@ import { putNumber } from './digits.mjs';
 import { copyButtons } from './copybar.mjs';
 import { joinFields, splitFields } from './state.mjs';
 
-/** A table of `columns` ({ key, label, unit, numeric, jd }: jd, a column of Julian dates, keeps
- *  its digits ungrouped) with sorting and exports.
- *  setRows(rows): rows are { cells: [text], sort: [value], actions?: Node, error?: text }. */
-export function dataTable({ name, caption, columns, onSort }) {
+/** A table of `columns` ({ key, label, unit, numeric, jd, answer }: jd, a column of Julian dates,
+ *  keeps its digits ungrouped) with sorting and exports.
+ *  setRows(rows): rows are { cells: [text], sort: [value], actions?: Node, error?: text }.
+ *  With `cards`, a phone shows each row as a card, one "label value" line a cell, the `answer`
+ *  columns first (web/style.css): the table keeps explicit roles, since a browser may drop a
+ *  table's semantics once its display changes, and each cell its column's name (data-label). */
+export function dataTable({ name, caption, columns, onSort, cards = false }) {
   let rows = [];
   let sort = null;   // { col, dir: 1 | -1 }
   const thead = h('thead');
   const tbody = h('tbody');
-  const table = h('table', { class: 'data', 'data-table': name }, h('caption', { text: caption }), thead, tbody);
+  const role = (r) => (cards ? r : null);
+  const table = h('table', { class: cards ? 'data cards' : 'data', 'data-table': name, role: role('table') }, h('caption', { text: caption }), thead, tbody);
+  if (cards) { thead.setAttribute('role', 'rowgroup'); tbody.setAttribute('role', 'rowgroup'); }
+  const headOf = (c) => (c.unit ? `${c.label} (${prettyUnit(c.unit)})` : c.label);
+  /** A body cell's card attributes: its column's name, the answer columns marked. */
+  const cardCell = (el, i) => {
+    if (!cards) return el;
+    el.dataset.label = headOf(columns[i]);
+    el.setAttribute('role', i === 0 ? 'rowheader' : 'cell');
+    if (columns[i].answer) el.classList.add('answer');
+    return el;
+  };
   const hasActions = () => rows.some((r) => r.actions);
 
   function header() {
-    replaceKids(thead, h('tr', null, columns.map((c, i) => {
+    replaceKids(thead, h('tr', { role: role('row') }, columns.map((c, i) => {
       const dir = sort?.col === i ? (sort.dir > 0 ? 'ascending' : 'descending') : 'none';
       const btn = h('button', { type: 'button', class: 'sort', onclick: () => setSort(i, sort?.col === i ? -sort.dir : 1) },
         c.label, c.unit ? h('span', { class: 'u', text: ` (${prettyUnit(c.unit)})` }) : null, h('span', { class: 'arrow', 'aria-hidden': 'true', text: dir === 'ascending' ? ' ▲' : dir === 'descending' ? ' ▼' : '' }));
-      return h('th', { scope: 'col', class: c.numeric ? 'num' : null, 'aria-sort': dir }, btn);
-    }), hasActions() ? h('th', { scope: 'col', class: 'noprint' }, h('span', { class: 'offscreen', text: 'Actions' })) : null));
+      return h('th', { scope: 'col', class: c.numeric ? 'num' : null, 'aria-sort': dir, role: role('columnheader') }, btn);
+    }), hasActions() ? h('th', { scope: 'col', class: 'noprint', role: role('columnheader') }, h('span', { class: 'offscreen', text: 'Actions' })) : null));
   }
 
   function ordered() {
@@ -40,13 +54,13 @@ export function dataTable({ name, caption, columns, onSort }) {
 
   function body() {
     const actions = hasActions();
-    replaceKids(tbody, ordered().map((r) => h('tr', { class: r.selected ? 'selected' : null, 'data-row': r.key ?? null },
+    replaceKids(tbody, ordered().map((r) => h('tr', { class: r.selected ? 'selected' : null, 'data-row': r.key ?? null, role: role('row') },
       r.error
-        ? [h('td', { text: r.cells[0] }), h('td', { class: 'error', colspan: columns.length - 1, text: r.error })]
-        : r.cells.map((t, i) => (i > 0 && columns[i].numeric
+        ? [cardCell(h('td', { text: r.cells[0] }), 0), h('td', { class: 'error', colspan: columns.length - 1, text: r.error, role: role('cell') })]
+        : r.cells.map((t, i) => cardCell(i > 0 && columns[i].numeric
           ? putNumber(h('td', { class: 'num' }), t, !columns[i].jd)
-          : h(i === 0 ? 'th' : 'td', { scope: i === 0 ? 'row' : null, class: columns[i].numeric ? 'num' : null, text: t }))),
-      actions ? h('td', { class: 'noprint actions' }, r.actions ?? null) : null)));
+          : h(i === 0 ? 'th' : 'td', { scope: i === 0 ? 'row' : null, class: columns[i].numeric ? 'num' : null, text: t }), i)),
+      actions ? h('td', { class: 'noprint actions', role: role('cell') }, r.actions ?? null) : null)));
   }
 
   function setSort(col, dir) {
@@ -167,9 +181,10 @@ export function createScenarioTable(app, triangle) {
     { key: 'n', label: 'Scenario' }, { key: 'site', label: 'Site' }, { key: 'target', label: 'Target orbit' },
     { key: 'az', label: 'Az inertial', unit: 'deg', numeric: true }, { key: 'azg', label: 'Az ground', unit: 'deg', numeric: true },
     { key: 'vc', label: 'v_circ', unit: 'km/s', numeric: true }, { key: 'vs', label: 'v_site', unit: 'km/s', numeric: true },
-    { key: 'dv', label: 'ΔV triangle', unit: 'km/s', numeric: true }, { key: 'dvf', label: 'ΔV shortcut', unit: 'km/s', numeric: true },
+    { key: 'dv', label: 'ΔV triangle', unit: 'km/s', numeric: true, answer: true }, { key: 'dvf', label: 'ΔV shortcut', unit: 'km/s', numeric: true, answer: true },
   ];
-  const table = dataTable({ name: 'launch-scenarios', caption: 'Launch scenarios: velocity triangle and fixed-earth shortcut', columns, onSort: app.changed });
+  // On a phone a card per scenario, its ΔV answers first: as a table it showed 4 of its columns.
+  const table = dataTable({ name: 'launch-scenarios', caption: 'Launch scenarios: velocity triangle and fixed-earth shortcut', columns, onSort: app.changed, cards: true });
   const digits = (k, d) => app.outputDigits('launch.delta_v', k) ?? d;
   let scenarios = [];
   let selected = 0;

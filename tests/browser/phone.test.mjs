@@ -4,7 +4,7 @@
 // Safari zooms into smaller ones on focus) and a table wider than the screen says it scrolls.
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { startBrowser, openPage, ready, frames, ink, PHONE, openAll } from './helpers.mjs';
+import { startBrowser, openPage, ready, frames, ink, PHONE, openAll, open } from './helpers.mjs';
 
 const env = await startBrowser();
 test.after(() => env.close());
@@ -287,4 +287,41 @@ test('on a phone the header\'s controls sit behind a Settings button, and the fi
   assert.equal(await d.page.getByRole('button', { name: 'Settings', exact: true }).isVisible(), false);
   assert.deepEqual([...p.problems, ...d.problems], []);
   await d.close();
+});
+
+test('on a phone the launch scenarios are cards: the ΔV answers in view without scrolling sideways', async () => {
+  const p = await openPage(env, env.url, PHONE);
+  const { page } = p;
+  await ready(page);
+  await open(page, 'table:scenarios');
+  const table = page.locator('table[data-table="launch-scenarios"]');
+  await table.scrollIntoViewIfNeeded();
+  // As a table it showed 4 of its 10 columns on the 390 px screen; the ΔV columns lay at its
+  // right, off the screen.
+  const first = table.locator('tbody tr').first();
+  // The first row's cells under the headings "ΔV triangle" and "ΔV shortcut".
+  const cells = await table.evaluate((t) => ['ΔV triangle', 'ΔV shortcut'].map((name) => {
+    const col = [...t.tHead.rows[0].cells].findIndex((th) => th.textContent.startsWith(name));
+    const td = t.tBodies[0].rows[0].cells[col];
+    const r = td.getBoundingClientRect();
+    return { name, label: td.dataset.label, text: td.textContent.trim(), left: r.left, right: r.right, shown: getComputedStyle(td, '::before').content };
+  }));
+  for (const c of cells) assert.ok(c.left >= 0 && c.right <= 390, `${c.name} ${c.text} at ${c.left.toFixed(0)}–${c.right.toFixed(0)} px on a 390 px screen`);
+  // Each named beside its value.
+  assert.deepEqual(cells.map((c) => c.label), ['ΔV triangle (km/s)', 'ΔV shortcut (km/s)']);
+  assert.match(cells[0].shown, /ΔV triangle/);
+  // Nothing scrolls sideways: the page, and the table's own box.
+  const over = await table.evaluate((t) => [document.scrollingElement.scrollWidth - innerWidth, t.closest('.scroll').scrollWidth - t.closest('.scroll').clientWidth]);
+  assert.deepEqual(over, [0, 0]);
+  // The values are the scenario's: the drawing's description of scenario 1 (drawn by default)
+  // gives the same ΔV and shortcut, and the other columns are there too, each with its name.
+  const said = await page.locator('figure.plot-triangle figcaption').textContent();
+  assert.ok(said.includes(`ΔV ${cells[0].text} km/s`) && said.includes(`shortcut gives ${cells[1].text} km/s`), `${cells.map((c) => c.text)} vs “${said}”`);
+  const labels = await first.locator('[data-label]').evaluateAll((els) => els.filter((e) => e.getClientRects().length).map((e) => e.dataset.label));
+  assert.equal(labels.length, 9, labels.join(', '));
+  // Still a table for a screen reader, its rows and cells named.
+  assert.equal(await page.getByRole('table', { name: /Launch scenarios/ }).getByRole('columnheader', { name: /ΔV triangle/ }).count(), 1);
+  assert.ok(await page.getByRole('table', { name: /Launch scenarios/ }).getByRole('row').count() >= 4);
+  assert.deepEqual(p.problems, []);
+  await p.close();
 });
