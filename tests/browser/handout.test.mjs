@@ -10,6 +10,8 @@ import { spawnSync } from 'node:child_process';
 import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
+import { readFile } from 'node:fs/promises';
+import { createRequire } from 'node:module';
 import { startBrowser, openPage, ready, sel } from './helpers.mjs';
 
 // The paper, and its content box at the print stylesheet's 12 mm margins, in CSS px and pt.
@@ -117,6 +119,14 @@ test('"Print handout" prints the questions picked, Questions 1–6 by default, i
   assert.deepEqual(picked, QUESTION_KEYS);
   assert.equal(await dialog.getByRole('checkbox', { name: 'Question 6 · Launch azimuths for an inclination' }).count(), 1);
   assert.ok(await dialog.getByRole('group', { name: 'Chapters' }).getByRole('checkbox').count() >= 5);
+  // axe-core (WCAG 2.0–2.2 A/AA) on the dialog: no serious or critical violation. Its source is
+  // evaluated through CDP, which the page's CSP does not govern (tests/browser/a11y.test.mjs).
+  await page.evaluate(await readFile(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8'));
+  const axe = await page.evaluate(async () => (await window.axe.run(document.querySelector('dialog.print-pick'), { runOnly: { type: 'tag', values: ['wcag2a', 'wcag2aa', 'wcag21aa', 'wcag22aa'] }, resultTypes: ['violations'] }))
+    .violations.filter((v) => v.impact === 'serious' || v.impact === 'critical').map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`));
+  assert.deepEqual(axe, []);
+  // The focus starts in it, on the first question.
+  assert.equal(await page.evaluate(() => document.activeElement?.value), 'orbit.shape');
   // Escape closes it without printing; nothing picked asks for a pick.
   await page.keyboard.press('Escape');
   assert.ok(!(await dialog.isVisible()));
