@@ -39,7 +39,9 @@ async function radicals(page, problem) {
   const out = [];
   for (let k = 0, n = await roots.count(); k < n; k++) {
     const root = roots.nth(k);
-    if (!(await root.evaluate((e) => e.children.length === 1 && e.getClientRects().length > 0))) continue;
+    // A long formula shows in its pieces on a phone and on paper, its whole <math> kept unseen
+    // for screen readers (clipped, web/style.css): the pieces are what is measured there.
+    if (!(await root.evaluate((e) => e.children.length === 1 && e.getClientRects().length > 0 && getComputedStyle(e.closest('math')).clipPath === 'none'))) continue;
     await root.scrollIntoViewIfNeeded();
     const [r, f] = await root.evaluate((e) => [e, e.firstElementChild].map((x) => { const b = x.getBoundingClientRect(); return [b.x, b.y, b.width, b.height]; }));
     // Above and below a margin for the bar; none at the sides, where the neighbours' ink is.
