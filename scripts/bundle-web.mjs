@@ -23,6 +23,7 @@ import { createHash } from 'node:crypto';
 import { mkdir, readFile, rm, stat, writeFile } from 'node:fs/promises';
 import { gzipSync } from 'node:zlib';
 import { fileURLToPath, pathToFileURL } from 'node:url';
+import { relative, resolve, sep } from 'node:path';
 import { coastModule } from './coastlines.mjs';
 import { prerender } from './prerender.mjs';
 import { mathFontSubset } from './mathfont.mjs';
@@ -102,10 +103,11 @@ export async function bundleWeb({ out = `${root}dist`, facade, quiet = false } =
     },
   };
   const common = { bundle: true, minify: true, write: false, target: 'chrome111', legalComments: 'none', logLevel: 'warning', absWorkingDir: root };
-  const [split, single, css, early, head] = await Promise.all([
-    // An IIFE has no import.meta; the glue needs no URL here, as instantiateWasm supplies the module.
-    build({ ...common, entryPoints: ['web/entry.mjs'], format: 'iife', define: { 'import.meta.url': '""' }, plugins: [...facadePlugin, globalWasm, coastPlugin] }),
-    build({ ...common, entryPoints: ['web/entry.mjs'], format: 'iife', define: { 'import.meta.url': '""' }, plugins: [...facadePlugin, inlineWasm, coastPlugin] }),
+  // An IIFE has no import.meta; the glue needs no URL here, as instantiateWasm supplies the module.
+  const page = { ...common, format: 'iife', define: { 'import.meta.url': '""' } };
+  const [site, single, css, early, head] = await Promise.all([
+    chunkedSite(page, [...facadePlugin, globalWasm, coastPlugin], [...facadePlugin, coastPlugin]),
+    build({ ...page, entryPoints: ['web/entry.mjs'], plugins: [...facadePlugin, inlineWasm, coastPlugin] }),
     build({ ...common, entryPoints: ['web/style.css'], plugins: [mathFontPlugin] }),
     build({ ...common, entryPoints: ['web/wasm-early.mjs'], format: 'iife', plugins: [bytesPlugin] }),
     // The render-blocking head script: a class on <html> from the link before the first paint.
@@ -113,6 +115,7 @@ export async function bundleWeb({ out = `${root}dist`, facade, quiet = false } =
   ]);
   const wasmScript = early.outputFiles[0].text;
   const text = (r) => r.outputFiles[0].text;
+  const split = site.main;
   const styleText = text(css);
   // The first view written into the HTML ahead of the scripts (scripts/prerender.mjs).
   const template = await prerender(await readFile(`${root}web/index.html`, 'utf8'), wasmBytes, { facade });
@@ -135,6 +138,7 @@ export async function bundleWeb({ out = `${root}dist`, facade, quiet = false } =
     writeFile(`${out}/apsis-wasm.js`, wasmScript),
     writeFile(`${out}/apsis-head.js`, `${headScript}\n`),
     writeFile(`${out}/apsis-schema.json`, `${schema}\n`),
+    ...Object.entries(site.chunks).map(([name, r]) => writeFile(`${out}/apsis-${name}.js`, text(r))),
   ]);
 
   // The inline script must not close its own element; esbuild escapes </script in strings.
@@ -150,17 +154,98 @@ export async function bundleWeb({ out = `${root}dist`, facade, quiet = false } =
   await writeFile(`${out}/apsis.html`, singleHtml);
 
   const sizes = {};
-  for (const f of ['index.html', 'apsis-head.js', 'apsis.js', 'apsis.css', 'apsis-wasm.js', 'apsis.html']) {
+  const chunkFiles = Object.keys(site.chunks).map((name) => `apsis-${name}.js`);
+  for (const f of ['index.html', 'apsis-head.js', 'apsis.js', ...chunkFiles, 'apsis.css', 'apsis-wasm.js', 'apsis.html']) {
     const b = await readFile(`${out}/${f}`);
     sizes[f] = { bytes: b.length, gzip: gzipSync(b, { level: 9 }).length };
   }
   if (!quiet) {
     const kb = (n) => `${(n / 1024).toFixed(1)} KB`;
-    const site = ['index.html', 'apsis-head.js', 'apsis.js', 'apsis.css', 'apsis-wasm.js'].reduce((s, f) => s + sizes[f].gzip, 0);
-    console.log(`bundle-web: dist/index.html + assets ${kb(site)} gzipped (page JS+CSS with glue ${kb(sizes['apsis.js'].gzip + sizes['apsis.css'].gzip)}, wasm ${kb(sizes['apsis-wasm.js'].gzip)}); dist/apsis.html ${kb(sizes['apsis.html'].gzip)} gzipped`);
+    const total = ['index.html', 'apsis-head.js', 'apsis.js', ...chunkFiles, 'apsis.css', 'apsis-wasm.js'].reduce((s, f) => s + sizes[f].gzip, 0);
+    console.log(`bundle-web: dist/index.html + assets ${kb(total)} gzipped (page JS+CSS with glue ${kb(sizes['apsis.js'].gzip + sizes['apsis.css'].gzip)}, chapters' files ${chunkFiles.map((f) => `${f} ${kb(sizes[f].gzip)}`).join(', ')}, wasm ${kb(sizes['apsis-wasm.js'].gzip)}); dist/apsis.html ${kb(sizes['apsis.html'].gzip)} gzipped`);
     console.log(`bundle-web: a server's CSP for dist/apsis.html must allow its inline blocks: ${policy}`);
   }
   return { sizes, singleFilePolicy: policy };
+}
+
+/** The chapters' files of dist/index.html (web/chunkload.mjs): { name: [modules] } as web/parts.mjs
+ *  wraps them, chunk('<name>', () => import('./<module>')). */
+export async function chunkMap() {
+  const parts = await readFile(`${root}web/parts.mjs`, 'utf8');
+  const map = {};
+  for (const [, name, file] of parts.matchAll(/chunk\('([a-z]+)', \(\) => import\('\.\/([a-z0-9-]+\.mjs)'\)\)/g)) map[name] = [...new Set([...(map[name] ?? []), file])];
+  return map;
+}
+
+/** dist/index.html's scripts: { main: apsis.js, chunks: { name: apsis-<name>.js } }. apsis.js has
+ *  web/chunkload.mjs for web/chunks.mjs and no chapter module; each chapter's file has its
+ *  modules and reads every module it shares with apsis.js from globalThis.apsisShared, which
+ *  apsis.js fills, so a module runs once, with one state (dom.mjs' ids, plot.mjs' drawings). */
+async function chunkedSite(options, mainPlugins, chunkPlugins) {
+  const map = await chunkMap();
+  const names = Object.keys(map);
+  if (!names.length) throw new Error('bundle-web: web/parts.mjs wraps no import in chunk()');
+  const web = `${root}web/`;
+  const inChunk = new Set(Object.values(map).flat().map((f) => web + f));
+  const rel = (abs) => relative(root, abs).split(sep).join('/');
+  const chunked = (exposed) => ({
+    name: 'chunked',
+    setup(b) {
+      b.onResolve({ filter: /^\.\/chunks\.mjs$/ }, () => ({ path: `${web}chunkload.mjs` }));
+      b.onResolve({ filter: /^apsis:chunk-names$/ }, () => ({ path: 'names', namespace: 'chunk-names' }));
+      b.onLoad({ filter: /.*/, namespace: 'chunk-names' }, () => ({ contents: `export const CHUNK_NAMES = ${JSON.stringify(names)};\n`, loader: 'js' }));
+      // The chapter modules' imports (in the load functions chunkload.mjs never calls) stay out.
+      b.onResolve({ filter: /\.mjs$/ }, (a) => (a.kind === 'dynamic-import' && inChunk.has(resolve(a.resolveDir, a.path)) ? { path: a.path, namespace: 'chunk-stub' } : undefined));
+      b.onLoad({ filter: /.*/, namespace: 'chunk-stub' }, () => ({ contents: 'export {};\n', loader: 'js' }));
+    },
+  });
+  const mainEntry = (exposed) => ({
+    contents: `import './entry.mjs';\n${exposed.map((f, k) => `import * as s${k} from ${JSON.stringify(`./${relative(web, f).split(sep).join('/')}`)};`).join('\n')}\n` +
+      `globalThis.apsisShared = { ${exposed.map((f, k) => `${JSON.stringify(rel(f))}: s${k}`).join(', ')} };\n`,
+    resolveDir: web, sourcefile: 'apsis-main.mjs', loader: 'js',
+  });
+  const chunkEntry = (name) => ({
+    contents: `${map[name].map((f, k) => `import * as m${k} from './${f}';`).join('\n')}\n(globalThis.apsisChunks ??= {})[${JSON.stringify(name)}] = { ${map[name].map((f, k) => `...m${k}`).join(', ')} };\n`,
+    resolveDir: web, sourcefile: `apsis-${name}.mjs`, loader: 'js',
+  });
+  const inputs = (r) => new Set(Object.keys(r.metafile.inputs).filter((k) => !k.includes(':')).map((k) => resolve(root, k)));
+  // Pass 1: what apsis.js holds, and what each chapter's modules import.
+  const [main0, ...chunks0] = await Promise.all([
+    build({ ...options, metafile: true, stdin: mainEntry([]), plugins: [chunked(), ...mainPlugins] }),
+    ...names.map((n) => build({ ...options, metafile: true, stdin: chunkEntry(n), plugins: chunkPlugins })),
+  ]);
+  // A chapter's file merges its modules' exports into one object: no name may be exported twice.
+  for (const name of names) {
+    const seen = new Map();
+    for (const f of map[name]) {
+      const r = await build({ ...options, format: 'esm', metafile: true, entryPoints: [`${web}${f}`], plugins: chunkPlugins, minify: false });
+      for (const e of Object.values(r.metafile.outputs)[0].exports) {
+        if (seen.has(e)) throw new Error(`bundle-web: ${e} is exported by both web/${seen.get(e)} and web/${f}, which share apsis-${name}.js`);
+        seen.set(e, f);
+      }
+    }
+  }
+  const inMain = inputs(main0);
+  for (const f of inChunk) if (inMain.has(f)) throw new Error(`bundle-web: ${rel(f)} is in a chapter's file and also imported by apsis.js`);
+  const shared = [...new Set(chunks0.flatMap((r) => [...inputs(r)].filter((f) => inMain.has(f))))].sort();
+  const sharedSet = new Set(shared);
+  const fromPage = {
+    name: 'from-page',
+    setup(b) {
+      b.onResolve({ filter: /^\.\.?\// }, (a) => {
+        const abs = resolve(a.resolveDir, a.path);
+        // A .cjs path: esbuild takes a .mjs file for an ES module, whatever its text.
+        return sharedSet.has(abs) ? { path: `${abs}.cjs`, namespace: 'shared' } : undefined;
+      });
+      b.onLoad({ filter: /.*/, namespace: 'shared' }, (a) => ({ contents: `module.exports = globalThis.apsisShared[${JSON.stringify(rel(a.path.slice(0, -4)))}];\n`, loader: 'js' }));
+    },
+  };
+  // Pass 2: apsis.js exposes the shared modules; the chapters' files take them from it.
+  const [main, ...chunks] = await Promise.all([
+    build({ ...options, stdin: mainEntry(shared), plugins: [chunked(), ...mainPlugins] }),
+    ...names.map((n) => build({ ...options, stdin: chunkEntry(n), plugins: [fromPage, ...chunkPlugins] })),
+  ]);
+  return { main, chunks: Object.fromEntries(names.map((n, k) => [n, chunks[k]])) };
 }
 
 if (import.meta.url === pathToFileURL(process.argv[1] ?? '').href) {

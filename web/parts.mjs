@@ -22,6 +22,8 @@
 //   print()         before printing: paint its canvases, open its worked solutions
 // Every member but el may be left out; assertPart checks the rest are what they say.
 
+import { chunk } from './chunks.mjs';
+
 /** The chapters, in the homework's order; a topic of the schema that is not here still gets one,
  *  titled by its id (chaptersFor). */
 export const CHAPTERS = [
@@ -106,7 +108,7 @@ export const PARTS = [
     intro: 'Question 5c: the launch ΔV from the velocity triangle, and the fixed-earth shortcut the answer key uses.',
     stateKeys: keysOf('scn', 'tri', LIST('sc')),
     create: async (page) => {
-      const [{ createScenarioTable }, { createTrianglePlot }] = await Promise.all([import('./table.mjs'), import('./triangle.mjs')]);
+      const [{ createScenarioTable }, { createTrianglePlot }] = await Promise.all([import('./table.mjs'), chunk('launch', () => import('./triangle.mjs'))]);
       const triangle = createTrianglePlot();
       const t = createScenarioTable(page.app, triangle);
       const el = document.createElement('div');
@@ -123,7 +125,7 @@ export const PARTS = [
     intro: 'Question 6: the inclinations a site reaches, and the two azimuths of a target inclination.',
     stateKeys: keysOf('isite', 'iinc'),
     create: async (page) => {
-      const { createInclinationPlot } = await import('./inclination.mjs');
+      const { createInclinationPlot } = await chunk('launch', () => import('./inclination.mjs'));
       const p = createInclinationPlot(page.app);
       return { el: p.el, update: p.update, stateEntries: p.stateEntries, applyState: p.applyState, print: () => p.plot.flush() };
     },
@@ -132,7 +134,7 @@ export const PARTS = [
     key: 'planning', chapter: 'launch', title: 'Launch planning', embeds: ['plot:groundtrack', 'plot:window', 'table:windows'],
     intro: 'When the site passes under the orbit plane (launch.window), where the launched orbit goes over the Earth (launch.initial_conditions), and a table of windows.',
     create: async (page) => {
-      const { createPlanning } = await import('./planning.mjs');
+      const { createPlanning } = await chunk('launch', () => import('./planning.mjs'));
       for (const id of ['launch.window', 'launch.initial_conditions', 'launch.delta_v', 'rocket.staging']) await page.need(id);
       const p = createPlanning(page.app, page.panels);
       if (!p) return { el: document.createElement('div') };
@@ -144,7 +146,7 @@ export const PARTS = [
   {
     key: 'plot:transfer', chapter: 'transfers', title: 'Transfer drawing', intro: 'The transfer or arc of the panel last computed.',
     create: async (page) => {
-      const { createTransferPlot, KINDS } = await import('./transferplot.mjs');
+      const { createTransferPlot, KINDS } = await chunk('transfers', () => import('./transferplot.mjs'));
       // The panels it draws (an embed of the drawing alone builds them too, unseen).
       for (const [id] of KINDS) await page.need(id);
       const p = createTransferPlot({
@@ -161,7 +163,7 @@ export const PARTS = [
     key: 'table:transfers', chapter: 'transfers', title: 'Transfers table',
     stateKeys: keysOf(/^tr([1-9]|1\d|20|n)$/),
     create: async (page) => {
-      const [{ createTransferTable }, { h, flash }] = await Promise.all([import('./transfertable.mjs'), import('./dom.mjs')]);
+      const [{ createTransferTable }, { h, flash }] = await Promise.all([chunk('transfers', () => import('./transfertable.mjs')), import('./dom.mjs')]);
       const t = createTransferTable({ calc: page.calc, problems: page.specs, changed: page.changed });
       const plot = await page.need('plot:transfer');
       for (const id of ['transfer.hohmann', 'transfer.bielliptic']) await page.need(id);
@@ -178,7 +180,7 @@ export const PARTS = [
     intro: 'Every transfer between two planets over windows of departure and arrival dates (transfer.porkchop): click a cell for its arc in the solar view (Orbits) and its departure hyperbola below.',
     stateKeys: (k) => /^pk(from|to|d0|d1|a0|a1|n|z)$/.test(k),
     create: async (page) => {
-      const { createPorkchop } = await import('./porkchop.mjs');
+      const { createPorkchop } = await chunk('interplanetary', () => import('./porkchop.mjs'));
       return createPorkchop(page, async (t) => {
         const [solar, hyp] = await Promise.all([page.need('plot:solar'), page.need('plot:hyperbola')]);
         solar.showTransfer?.(t);
@@ -190,7 +192,7 @@ export const PARTS = [
     key: 'plot:hyperbola', chapter: 'interplanetary', title: 'Departure, capture and flyby hyperbola',
     intro: 'The hyperbola of the departure, capture or flyby panel last computed, or of the porkchop cell picked.',
     create: async (page) => {
-      const { createHyperbolaPlot } = await import('./hyperbola.mjs');
+      const { createHyperbolaPlot } = await chunk('interplanetary', () => import('./hyperbola.mjs'));
       const p = createHyperbolaPlot(page.calc);
       for (const [id, panel] of page.panels) if (panel.solved) p.solved(id, ...panel.solved);
       page.onSolved(p.solved);
@@ -201,7 +203,7 @@ export const PARTS = [
     key: 'tool:assign', chapter: 'assignments', title: 'Assignments for a class',
     intro: 'For instructors: every student their own numbers, with the key, handouts, quiz banks and a SCORM package.',
     stateKeys: keysOf('asg'),
-    create: async (page) => (await import('./assignpart.mjs')).assignmentsPart(page),
+    create: async (page) => (await chunk('assignments', () => import('./assignpart.mjs'))).assignmentsPart(page),
   },
 ];
 

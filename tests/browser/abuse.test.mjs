@@ -26,9 +26,15 @@ import { createHash } from 'node:crypto';
 import { chromium } from 'playwright-core';
 import { startBrowser, openPage, ready, chooseUnit, sel, fill, setUnit, root, dist, openAll } from './helpers.mjs';
 import { CSP, policyFor } from '../../scripts/serve.mjs';
+import { chunkMap } from '../../scripts/bundle-web.mjs';
 import { MAX_HASH_CHARS, MAX_VALUE_CHARS } from '../../web/state.mjs';
 import { SIZER } from '../../web/embedthis.mjs';
 
+// dist/index.html's chapters' files (scripts/bundle-web.mjs chunkMap).
+const CHAPTER_FILES = Object.keys(await chunkMap()).map((n) => `apsis-${n}.js`);
+/** A DOM record (dangerous, below) with the chapters' script elements taken out: whether they are
+ *  in yet depends on when the page was idle, and any other script still counts. */
+const ownScripts = (rec) => ({ ...rec, script: rec.script.filter((s) => !CHAPTER_FILES.includes(s)) });
 const env = await startBrowser();
 test.after(() => env.close());
 
@@ -396,7 +402,7 @@ test(`${EDITS} seeded random edits: no errors, requests, violations or injection
   await ready(page);
   await openAll(page);
   p.start();
-  // The page loads its five files and nothing else: no .wasm (the glue's fetch never runs).
+  // The page loads its files and nothing else: no .wasm (the glue's fetch never runs).
   const loaded = p.all.map((u) => new URL(u).pathname).sort();
   const cdp = await page.context().newCDPSession(page);
   const warm = await page.evaluate(WARM_UP);
@@ -472,7 +478,8 @@ test(`${EDITS} seeded random edits: no errors, requests, violations or injection
   const fails = [];
   const check = (ok, what) => { if (!ok) fails.push(what); };
   const record = await page.evaluate(() => ({ sinks: window.__abuse.sinks.slice(), violations: window.__abuse.violations.slice() }));
-  check(JSON.stringify(loaded) === JSON.stringify(['/', '/apsis-head.js', '/apsis-wasm.js', '/apsis.css', '/apsis.js']), `the page loaded ${loaded.join(' ')}`);
+  // (and the chapters' files, web/chunkload.mjs, as their chapters are built)
+  check(JSON.stringify(loaded) === JSON.stringify(['/', ...CHAPTER_FILES.map((f) => `/${f}`), '/apsis-head.js', '/apsis-wasm.js', '/apsis.css', '/apsis.js'].sort()), `the page loaded ${loaded.join(' ')}`);
   check((await page.evaluate(() => window.__runMarker)) === 'no reload', 'the page reloaded itself during the run');
   check(p.problems.length === 0, `console errors, uncaught exceptions or requests off the origin (${p.problems.length}): ${[...new Set(p.problems)].join(' | ')}`);
   check(p.late.length === 0, `requests after start-up: ${p.late.slice(0, 5).join(' ')}`);
@@ -600,7 +607,7 @@ async function hostileLoad(p, [name, hash, file], inventory, clean, singlePolicy
   const check = (ok, msg) => { if (!ok) fails.push(`${what}: ${msg}`); };
   check(p.response.headers()['content-security-policy'] === (file === 'index' ? CSP : singlePolicy), 'not served with the CSP of scripts/serve.mjs');
   const found = await page.evaluate(dangerous);
-  check(JSON.stringify(found) === JSON.stringify(file === 'index' ? clean.index : clean.single), `the DOM differs from a clean load: ${JSON.stringify(found)}`);
+  check(JSON.stringify(ownScripts(found)) === JSON.stringify(ownScripts(file === 'index' ? clean.index : clean.single)), `the DOM differs from a clean load: ${JSON.stringify(found)}`);
   const polluted = await page.evaluate(pollution);
   check(JSON.stringify(polluted) === JSON.stringify(clean.pollution), `a prototype was polluted: ${JSON.stringify(polluted)}`);
   const expect = ARRIVES.find(([re]) => re.test(name))?.[1];
@@ -621,7 +628,10 @@ async function hostileLoad(p, [name, hash, file], inventory, clean, singlePolicy
   await page.waitForTimeout(200);
   const record = await page.evaluate(() => ({ sinks: window.__abuse.sinks, violations: window.__abuse.violations }));
   check(p.problems.length === 0, `console errors, uncaught exceptions or requests off the origin: ${[...new Set(p.problems)].join(' | ')}`);
-  check(p.late.length === 0, `requests after start-up: ${p.late.join(' ')}`);
+  // The chapters' files (web/chunkload.mjs) load once the opening chapter is built, when the
+  // page is idle: they are the page's own, and the record above has checked every script element.
+  const late = p.late.filter((u) => !CHAPTER_FILES.includes(new URL(u).pathname.slice(1)));
+  check(late.length === 0, `requests after start-up: ${late.join(' ')}`);
   check(p.dialogs.length === 0, `dialogs: ${p.dialogs.join(' | ')}`);
   check(record.violations.length === 0, `securitypolicyviolation events: ${record.violations.join(' | ')}`);
   check(p.csp.length === 0, `CSP console messages: ${p.csp.join(' | ')}`);
@@ -760,10 +770,20 @@ test('the shipped code runs no strings, loads and sends nothing and stores nothi
     }
   }
 
-  // The code: web/*.mjs, dist/apsis.js and the single file's inline script.
+  // The code: web/*.mjs, dist/apsis.js, the chapters' files and the single file's inline script.
+  // One script element is made, by the chapters' loader (web/chunkload.mjs, in dist/apsis.js): its
+  // src is apsis-<name>.js for a name of the build's list, checked before; that statement alone
+  // is taken out before the scan, and nowhere else.
+  const LOADER = /\.includes\(\s*\w+\s*\)\s*\)\s*throw[^]{0,80}?createElement\(\s*["']script["']\s*\)[^]{0,20}?\w+\.src\s*=\s*`apsis-\$\{\w+\}\.js`/;
+  const loaderOut = (f, text) => {
+    const n = text.split(LOADER).length - 1;
+    assert.equal(n, f === 'web/chunkload.mjs' || f === 'dist/apsis.js' ? 1 : 0, `${f}: the chapters' loader ${n} times`);
+    return text.replace(LOADER, '');
+  };
   const sources = [
-    ...readdirSync(`${root}web`).filter((f) => f.endsWith('.mjs')).map((f) => [`web/${f}`, withoutComments(read(`${root}web/${f}`)), false]),
-    ['dist/apsis.js', read(`${dist}apsis.js`), true],
+    ...readdirSync(`${root}web`).filter((f) => f.endsWith('.mjs')).map((f) => [`web/${f}`, loaderOut(`web/${f}`, withoutComments(read(`${root}web/${f}`))), false]),
+    ['dist/apsis.js', loaderOut('dist/apsis.js', read(`${dist}apsis.js`)), true],
+    ...CHAPTER_FILES.map((f) => [`dist/${f}`, loaderOut(`dist/${f}`, read(`${dist}${f}`)), false]),
     ['dist/apsis-wasm.js', early, false],
     ['dist/apsis-head.js', read(`${dist}apsis-head.js`), false],
     ['dist/apsis.html <script>', withoutBase64(inline), true],
