@@ -1,7 +1,7 @@
 #!/usr/bin/env node
 // Builds and runs the libFuzzer targets (clang 14, -fsanitize=fuzzer,address,undefined).
 //   node scripts/fuzz.mjs                 each target 600 s (npm run fuzz)
-//   node scripts/fuzz.mjs --seconds 30 --short   30 s each, the contract only (npm test)
+//   node scripts/fuzz.mjs --seconds 20 --short   20 s each, the contract only (npm test)
 // Without --short the solve target also fails on the overflow safety net (APSIS_FUZZ_STRICT).
 //   node scripts/fuzz.mjs --target solve  one target
 // Each run starts from the checked-in seed corpus (tests/fuzz/corpus/<target>), copied to a

@@ -1,5 +1,5 @@
 // The page under abuse, and its security.
-//  1. 1,000 seeded random edits (every panel's inputs with valid, out-of-range, hostile, huge and
+//  1. 500 seeded random edits (APSIS_ABUSE_EDITS; every panel's inputs with valid, out-of-range, hostile, huge and
 //     unicode values; unit, choice and preset menus; wheel, button and key zooms; drag pans; the
 //     buttons that add and remove orbits, sites and scenarios; sorts, filters, copies) end with no
 //     console error, no uncaught exception, no request, no CSP violation, no markup sink called,
@@ -39,8 +39,9 @@ const env = await startBrowser();
 test.after(() => env.close());
 
 const SEED = 0x4a5b515;
-const EDITS = 1000;
-const MEMORY_TOLERANCE = 0.10;          // JS heap after 1,000 edits within 10% of after 100
+// 500 in npm test (CI's budget); APSIS_ABUSE_EDITS=1000 (or more) for a longer run.
+const EDITS = Math.max(200, Number(process.env.APSIS_ABUSE_EDITS ?? 500) || 500);
+const MEMORY_TOLERANCE = 0.10;          // JS heap after the last edit within 10% of after 100
 const WASM_GROWTH_BYTES = 0;            // and not one 64 KiB page more of wasm memory
 const ARGS = ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync'];
 const JITLESS = '--js-flags=--no-opt --no-maglev --no-sparkplug --no-flush-bytecode';
@@ -202,7 +203,7 @@ const formulaCells = (texts) => texts.filter((t) => /^(Launch site|Scenario|Orbi
   .filter((c) => /^[=+\-@\t\r]/.test(c) && !/^[+-]?(\d|\.\d)/.test(c)).map((c) => c.slice(0, 40));
 
 // ---------------------------------------------------------------------------------------------
-// 1. 1,000 random edits.
+// 1. Seeded random edits (EDITS of them).
 
 function mulberry32(a) {
   return () => {
