@@ -4,13 +4,19 @@
 // other key stays in the contract (the CLI, permalinks and assignments written with it): the page
 // routes its values into the shown field, in that unit (web/form.mjs aliasField).
 
-/** Map hiddenKey → { into: shownKey, unit: the menu's unit id for the hidden key's unit }. */
-export function mergedPairs(spec, units) {
+/** The schema's groups of exactly two inputs (not 'common'), as [input, input]: two ways of
+ *  giving one value (r1_km|alt1_km, a1_au|a1_km). web/panelinputs.mjs pairs them too. */
+export function inputPairsOf(spec) {
   const groups = new Map();
   for (const i of spec.inputs ?? []) if (i.group && i.group !== 'common') groups.set(i.group, [...(groups.get(i.group) ?? []), i]);
+  return [...groups.values()].filter((g) => g.length === 2);
+}
+
+/** Map hiddenKey → { into: shownKey, unit: the menu's unit id for the hidden key's unit }. */
+export function mergedPairs(spec, units) {
   const out = new Map();
-  for (const pair of groups.values()) {
-    if (pair.length !== 2 || pair[0].label !== pair[1].label || pair.some((i) => i.kind !== 'number')) continue;
+  for (const pair of inputPairsOf(spec)) {
+    if (pair[0].label !== pair[1].label || pair.some((i) => i.kind !== 'number')) continue;
     for (const [shown, hidden] of [pair, [...pair].reverse()]) {
       const menu = units?.[shown.dimension];
       const unit = Array.isArray(menu) && menu.length > 1 && !(units[hidden.dimension]?.length > 1)

@@ -3,6 +3,7 @@
 // where typing into one clears the other. Tested in Node (tests/node/web-panelinputs.test.mjs).
 import { h } from './dom.mjs';
 import { mid } from './words.mjs';
+import { inputPairsOf } from './pairs.mjs';
 
 /** Every field's value for the core, in its unit: { inputs } (the fields not given left out),
  *  or { error: { input, message } } for the first field that cannot be read. */
@@ -19,10 +20,8 @@ export function readInputs(fields) {
 /** Inputs that are two ways of giving one value (a group of two in the schema, such as r1_km
  *  and alt1_km): key → the other key. */
 function pairsOf(spec) {
-  const groups = new Map();
-  for (const i of spec.inputs) if (i.group && i.group !== 'common') groups.set(i.group, [...(groups.get(i.group) ?? []), i.key]);
   const out = new Map();
-  for (const keys of groups.values()) if (keys.length === 2) { out.set(keys[0], keys[1]); out.set(keys[1], keys[0]); }
+  for (const [a, b] of inputPairsOf(spec)) { out.set(a.key, b.key); out.set(b.key, a.key); }
   return out;
 }
 
