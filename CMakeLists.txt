@@ -43,7 +43,20 @@ target_include_directories(apsis_astro PUBLIC core/astro)
 target_link_libraries(apsis_astro PUBLIC Eigen3::Eigen)
 target_compile_definitions(apsis_astro PUBLIC EIGEN_MPL2_ONLY EIGEN_NO_DEBUG)
 
-add_library(apsis_catalog STATIC ${APSIS_CATALOG_SOURCES})
+# The page's wasm comes in two modules: the first has every problem's rows (the schema) and the
+# solvers of all but the solar system's; the second, loaded when a part that needs it is built,
+# has those (orbit.moid, orbit.ephemeris, the interplanetary chapter's) and the solar kernels
+# (core/catalog/problem.hpp APSIS_SOLAR_SOLVER, core/catalog/registry.cpp's S lines). So the
+# registry and these problem files are compiled once per module, outside the library.
+set(APSIS_SOLAR_PROBLEMS)
+foreach(f orbit_moid orbit_ephemeris transfer_departure transfer_capture maneuver_flyby transfer_interplanetary transfer_porkchop)
+  list(APPEND APSIS_SOLAR_PROBLEMS ${CMAKE_SOURCE_DIR}/core/catalog/problems/${f}.cpp)
+endforeach()
+set(APSIS_CATALOG_LIBRARY_SOURCES ${APSIS_CATALOG_SOURCES})
+if(EMSCRIPTEN)
+  list(REMOVE_ITEM APSIS_CATALOG_LIBRARY_SOURCES ${APSIS_SOLAR_PROBLEMS} ${CMAKE_SOURCE_DIR}/core/catalog/registry.cpp)
+endif()
+add_library(apsis_catalog STATIC ${APSIS_CATALOG_LIBRARY_SOURCES})
 target_include_directories(apsis_catalog PUBLIC core/catalog)
 target_link_libraries(apsis_catalog PUBLIC apsis_astro)
 
@@ -72,13 +85,36 @@ if(EMSCRIPTEN)
     -sMODULARIZE=1 -sEXPORT_ES6=1 -sENVIRONMENT=web -sEXPORT_NAME=createApsisModule
     -sDYNAMIC_EXECUTION=0 -sFILESYSTEM=0 -sMALLOC=emmalloc -sALLOW_MEMORY_GROWTH=1
     -sINITIAL_MEMORY=4194304 -sTOTAL_STACK=262144 -sASSERTIONS=0 -sTEXTDECODER=2)
-  foreach(kind single split)
+  # The registry and the solar problems, once per module (above): whole, the solar problems' rows
+  # without their solvers (the page's first module), and the solar problems alone (its second).
+  add_library(apsis_registry_all OBJECT core/catalog/registry.cpp ${APSIS_SOLAR_PROBLEMS})
+  add_library(apsis_registry_first OBJECT core/catalog/registry.cpp ${APSIS_SOLAR_PROBLEMS})
+  target_compile_definitions(apsis_registry_first PRIVATE APSIS_SOLAR_ELSEWHERE)
+  add_library(apsis_registry_solar OBJECT core/catalog/registry.cpp ${APSIS_SOLAR_PROBLEMS})
+  target_compile_definitions(apsis_registry_solar PRIVATE APSIS_SOLAR_ONLY)
+  # apsis_single: everything in one file, for Node and the CLI (wasm/apsis.mjs); apsis_whole: the
+  # same as a .wasm beside its glue, for the single page dist/apsis.html, which has every byte
+  # inline anyway (two modules would repeat the catalogue's machinery, about 70 KB gzipped);
+  # apsis_split: dist/index.html's first module; apsis_solar: its second (wasm/facade.mjs
+  # loadSolar, web/solarwasm.mjs).
+  foreach(kind single whole split solar)
     add_executable(apsis_${kind} wasm/bindings.cpp)
     target_link_libraries(apsis_${kind} PRIVATE apsis_wire)
     target_compile_options(apsis_${kind} PRIVATE -fno-exceptions -flto)
     set_target_properties(apsis_${kind} PROPERTIES SUFFIX ".mjs")
     target_link_options(apsis_${kind} PRIVATE ${APSIS_WASM_FLAGS})
   endforeach()
+  foreach(pair "single;all" "whole;all" "split;first" "solar;solar")
+    list(GET pair 0 kind)
+    list(GET pair 1 registry)
+    target_sources(apsis_${kind} PRIVATE $<TARGET_OBJECTS:apsis_registry_${registry}>)
+  endforeach()
+  foreach(registry all first solar)
+    target_compile_options(apsis_registry_${registry} PRIVATE -fno-exceptions -flto)
+    target_link_libraries(apsis_registry_${registry} PRIVATE apsis_catalog)
+  endforeach()
+  target_compile_definitions(apsis_split PRIVATE APSIS_SOLAR_ELSEWHERE)
+  target_compile_definitions(apsis_solar PRIVATE APSIS_SOLAR_ONLY)
   target_link_options(apsis_single PRIVATE -sSINGLE_FILE=1)
   # The glue through the Closure Compiler (ADVANCED): Debian's is too old; npm's
   # google-closure-compiler@20220104.0.0 (a devDependency) works (TOOLCHAIN.md). emcc finds it
@@ -86,7 +122,7 @@ if(EMSCRIPTEN)
   # unminified, and the configure says so.
   set(APSIS_CLOSURE ${CMAKE_SOURCE_DIR}/node_modules/.bin/google-closure-compiler)
   if(EXISTS ${APSIS_CLOSURE})
-    foreach(kind single split)
+    foreach(kind single whole split solar)
       target_link_options(apsis_${kind} PRIVATE --closure 1)
       set_target_properties(apsis_${kind} PROPERTIES CXX_LINKER_LAUNCHER "env;EM_CLOSURE_COMPILER=${APSIS_CLOSURE};NODE_PATH=/usr/share/nodejs")
     endforeach()

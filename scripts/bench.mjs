@@ -573,7 +573,8 @@ function gz(buf) {
 function sizeSection(results) {
   const dist = join(root, 'dist');
   if (!existsSync(dist)) return;
-  const kindOf = (f) => (f === 'apsis-wasm.js' || f.endsWith('.wasm') ? 'wasm' : f.endsWith('.js') || f.endsWith('.mjs') ? 'JS' : f.endsWith('.css') ? 'CSS' : f.endsWith('.html') ? 'HTML' : 'other');
+  // apsis-solar.js is the second wasm module, its glue with its bytes (web/solarwasm.mjs).
+  const kindOf = (f) => (f === 'apsis-wasm.js' || f === 'apsis-solar.js' || f.endsWith('.wasm') ? 'wasm' : f.endsWith('.js') || f.endsWith('.mjs') ? 'JS' : f.endsWith('.css') ? 'CSS' : f.endsWith('.html') ? 'HTML' : 'other');
   const site = { wasm: { bytes: 0, gzip: 0 }, JS: { bytes: 0, gzip: 0 }, CSS: { bytes: 0, gzip: 0 }, HTML: { bytes: 0, gzip: 0 }, other: { bytes: 0, gzip: 0 } };
   const files = {};
   for (const f of readdirSync(dist)) {
@@ -620,7 +621,7 @@ function sizeSection(results) {
     ...(single.parts ? [['dist/apsis.html, by inline part', ...['wasm', 'JS', 'CSS', 'HTML'].map((k) => `${kb(single.parts[k])} (${raw(single.parts[k])})`), `${kb(single.whole)} (${raw(single.whole)}) whole file`, '—']] : []),
   ], [
     `site files: ${Object.entries(files).map(([f, v]) => `${f} ${(v.gzip / 1024).toFixed(1)} KB`).join(', ')}${site.other.bytes ? ' (other: ' + kb(site.other) + ')' : ''}.`,
-    'wasm: the site ships it as apsis-wasm.js, base64 of its gzip (the CSP has no connect-src, so no fetch of a .wasm); in apsis.html that string is inline.',
+    'wasm: the site ships it as apsis-wasm.js, base64 of its gzip (the CSP has no connect-src, so no fetch of a .wasm), and the solar system\'s second module with its glue as apsis-solar.js, loaded when a part needs it; apsis.html has the one whole module inline.',
     wasmFile ? `For scale: the raw build/wasm/apsis_split.wasm is ${raw(wasmFile)}, ${kb(wasmFile)} gzipped — what a .wasm served with Content-Encoding: gzip would cost.` : '',
     'JS includes the Emscripten glue. apsis.html parts are gzipped separately, so they add up to more than the whole file gzipped.',
     `Before the first result (the first view is in the HTML): index.html + apsis.css + apsis-head.js ${kb(beforeFirst)}; apsis.html up to its footer ${kb(single.before_first_result)}.`,
@@ -826,7 +827,7 @@ function writeResultsMd(results) {
 // The build outputs measured: if one changes during the run (someone rebuilt), the figures mix
 // two builds, and the run says so.
 const WATCHED = ['build/native/apsis_bench', 'build/native/libapsis_astro.a', 'build/native/libapsis_catalog.a', 'build/wasm/apsis_single.mjs', 'build/wasm/apsis_split.wasm',
-  'dist/index.html', 'dist/apsis-head.js', 'dist/apsis.js', 'dist/apsis-wasm.js', 'dist/apsis.html'];
+  'build/wasm/apsis_solar.wasm', 'build/wasm/apsis_whole.wasm', 'dist/apsis-solar.js', 'dist/index.html', 'dist/apsis-head.js', 'dist/apsis.js', 'dist/apsis-wasm.js', 'dist/apsis.html'];
 const stamps = () => Object.fromEntries(WATCHED.map((f) => [f, existsSync(join(root, f)) ? statSync(join(root, f)).mtimeMs : null]));
 
 async function main() {

@@ -7,9 +7,12 @@
 //     fetch() of a .wasm is allowed: the bytes ship in a sibling script (base64 of the gzipped
 //     wasm, whose compilation it starts at once: web/wasm-early.mjs), loaded in parallel with apsis.js
 //     (both defer, so they run in document order), cached on its own, and compiled while
-//     DecompressionStream inflates them.
-//   dist/apsis.html — one self-contained file: inline classic script (esbuild IIFE with the same
-//     wasm module inlined) and inline style, for file://, an LMS upload or offline use.
+//     DecompressionStream inflates them. That first module (build/wasm/apsis_split) has no
+//     solar-system code: apsis-solar.js, a chapter file of the same kind (web/solarwasm.mjs), is
+//     the second, loaded when a part that needs it is built (wasm/facade.mjs loadSolar).
+//   dist/apsis.html — one self-contained file: inline classic script (esbuild IIFE with the
+//     whole wasm module, build/wasm/apsis_whole, inlined) and inline style, for file://, an LMS
+//     upload or offline use.
 //   dist/apsis-schema.json — the catalogue (calc.problems(), units(), sites(), presets(),
 //     orbits(), bodies()) as the core gives it, from the same .wasm run here in Node: for
 //     scripts and course pages that check inputs against the catalogue without loading the
@@ -47,13 +50,35 @@ const sha256 = (text) => `'sha256-${createHash('sha256').update(text).digest('ba
 
 /** Builds dist/. Options: out (folder), facade (path to use instead of wasm/facade.mjs). */
 export async function bundleWeb({ out = `${root}dist`, facade, quiet = false } = {}) {
-  for (const f of ['apsis_split.mjs', 'apsis_split.wasm']) {
+  for (const f of ['apsis_split.mjs', 'apsis_split.wasm', 'apsis_solar.mjs', 'apsis_solar.wasm', 'apsis_whole.mjs', 'apsis_whole.wasm']) {
     await stat(wasmDir + f).catch(() => { throw new Error(`bundle-web: build/wasm/${f} is missing; run node scripts/build.mjs first`); });
   }
   const wasmBytes = await readFile(`${wasmDir}apsis_split.wasm`);
   const wasmBase64 = gzipSync(wasmBytes, { level: 9 }).toString('base64');
+  // The second module's bytes (web/solarwasm.mjs), in its chapter file or inline in apsis.html.
+  const solarBase64 = gzipSync(await readFile(`${wasmDir}apsis_solar.wasm`), { level: 9 }).toString('base64');
+  const solarBytes = {
+    name: 'solar-wasm',
+    setup(b) {
+      b.onResolve({ filter: /^\.\/apsis-solar-wasm\.js$/ }, () => ({ path: 'apsis-solar-wasm.js', namespace: 'solar-wasm' }));
+      b.onLoad({ filter: /.*/, namespace: 'solar-wasm' }, () => ({ contents: `export default "${solarBase64}";\n`, loader: 'js' }));
+    },
+  };
   const schema = await schemaText(wasmBytes);
   const wasmModule = `export default "${wasmBase64}";\n`;
+  // dist/apsis.html has every byte inline anyway: one module with everything (apsis_whole), not
+  // the site's two, which would repeat the catalogue's machinery (CMakeLists.txt).
+  const wholeBase64 = gzipSync(await readFile(`${wasmDir}apsis_whole.wasm`), { level: 9 }).toString('base64');
+  const wholeModule = {
+    name: 'whole-module',
+    setup(b) {
+      b.onResolve({ filter: /build\/wasm\/apsis_split\.mjs$/ }, () => ({ path: `${wasmDir}apsis_whole.mjs` }));
+      b.onResolve({ filter: /^\.\/solarwasm\.mjs$/ }, () => ({ path: 'solarwasm.mjs', namespace: 'no-solar' }));
+      b.onLoad({ filter: /.*/, namespace: 'no-solar' }, () => ({ contents: 'export function createSolarModule() { throw new Error("the whole module has the solar code"); }\n', loader: 'js' }));
+      b.onResolve({ filter: /^\.\/apsis-wasm\.js$/ }, () => ({ path: 'apsis-wasm.js', namespace: 'whole-wasm' }));
+      b.onLoad({ filter: /.*/, namespace: 'whole-wasm' }, () => ({ contents: `export default "${wholeBase64}";\n`, loader: 'js' }));
+    },
+  };
   // dist/apsis-wasm.js: one assignment of one string literal, and the split bundle's stand-in
   // for the module, which reads it back when apsis.js runs (after apsis-wasm.js, by defer order).
 
@@ -66,13 +91,6 @@ export async function bundleWeb({ out = `${root}dist`, facade, quiet = false } =
     setup(b) {
       b.onResolve({ filter: /^\.\/apsis-wasm\.js$/ }, () => ({ path: 'apsis-wasm.js', namespace: 'wasm-global' }));
       b.onLoad({ filter: /.*/, namespace: 'wasm-global' }, () => ({ contents: `export default globalThis.${WASM_MODULE};\n`, loader: 'js' }));
-    },
-  };
-  const inlineWasm = {
-    name: 'inline-wasm',
-    setup(b) {
-      b.onResolve({ filter: /^\.\/apsis-wasm\.js$/ }, () => ({ path: 'apsis-wasm.js', namespace: 'wasm' }));
-      b.onLoad({ filter: /.*/, namespace: 'wasm' }, () => ({ contents: wasmModule, loader: 'js' }));
     },
   };
   // web/groundtrack.mjs's coastlines, made from world-atlas at build time (scripts/coastlines.mjs).
@@ -106,8 +124,8 @@ export async function bundleWeb({ out = `${root}dist`, facade, quiet = false } =
   // An IIFE has no import.meta; the glue needs no URL here, as instantiateWasm supplies the module.
   const page = { ...common, format: 'iife', define: { 'import.meta.url': '""' } };
   const [site, single, css, early, head] = await Promise.all([
-    chunkedSite(page, [...facadePlugin, globalWasm, coastPlugin], [...facadePlugin, coastPlugin]),
-    build({ ...page, entryPoints: ['web/entry.mjs'], plugins: [...facadePlugin, inlineWasm, coastPlugin] }),
+    chunkedSite(page, [...facadePlugin, globalWasm, coastPlugin], [...facadePlugin, coastPlugin, solarBytes]),
+    build({ ...page, entryPoints: ['web/entry.mjs'], plugins: [...facadePlugin, wholeModule, coastPlugin] }),
     build({ ...common, entryPoints: ['web/style.css'], plugins: [mathFontPlugin] }),
     build({ ...common, entryPoints: ['web/wasm-early.mjs'], format: 'iife', plugins: [bytesPlugin] }),
     // The render-blocking head script: a class on <html> from the link before the first paint.
@@ -171,7 +189,8 @@ export async function bundleWeb({ out = `${root}dist`, facade, quiet = false } =
 /** The chapters' files of dist/index.html (web/chunkload.mjs): { name: [modules] } as web/parts.mjs
  *  wraps them, chunk('<name>', () => import('./<module>')). */
 export async function chunkMap() {
-  const parts = await readFile(`${root}web/parts.mjs`, 'utf8');
+  // web/entry.mjs wraps the solar-system module's (web/solarwasm.mjs) the same way.
+  const parts = (await Promise.all(['parts.mjs', 'entry.mjs'].map((f) => readFile(`${root}web/${f}`, 'utf8')))).join('\n');
   const map = {};
   for (const [, name, file] of parts.matchAll(/chunk\('([a-z]+)', \(\) => import\('\.\/([a-z0-9-]+\.mjs)'\)\)/g)) map[name] = [...new Set([...(map[name] ?? []), file])];
   return map;

@@ -156,6 +156,17 @@ export interface Apsis {
   version: string;
   problems(): ProblemSpec[];
   solve(problem: string, inputs: Record<string, unknown>): SolveResult;
+  /**
+   * The page's wasm is two modules: the first lists every problem but leaves the solvers of the
+   * solar system's (orbit.moid, orbit.ephemeris and the interplanetary problems) and the solar
+   * kernels (solarOrbit, solarElements, solarPositions, earthDistances, porkchop) to a second,
+   * which this loads (once; a failed load is tried again on the next call). Until then solve()
+   * of those problems fails saying so, and those kernels throw. createApsis() (Node, the CLI)
+   * is one module with everything: this resolves at once there.
+   */
+  loadSolar(): Promise<void>;
+  /** Whether problem id (an unknown id too), or with no id the solar kernels, wait for loadSolar(). */
+  needsSolar(id?: string): boolean;
   sites(): Site[];
   orbits(): NamedOrbit[];
   presets(): Preset[];

@@ -1,6 +1,9 @@
 // embind bindings: only binds. Every function takes and returns plain values; errors travel as
 // values inside the wire JSON of the solution, never as exceptions (the module is built with
 // -fno-exceptions). Bulk arrays leave as typed-array views that the facade copies at once.
+// Built three ways (CMakeLists.txt): whole (apsis_single, for Node and the CLI); with
+// APSIS_SOLAR_ELSEWHERE, the page's first module, without the solar kernels and solvers; with
+// APSIS_SOLAR_ONLY, its second: the solar-system problems' solves and the solar kernels alone.
 #include <emscripten/bind.h>
 #include <emscripten/val.h>
 
@@ -52,6 +55,8 @@ val solveWire(const std::string& id, const val& strings, const std::string& kind
   }
   return val(emscripten::typed_memory_view(text.size(), reinterpret_cast<const unsigned char*>(text.data())));
 }
+// Whether this module has the solver of problem id (the page's first module lacks the solar ones).
+bool solvesHere(const std::string& id) { return apsis::solvesHere(id); }
 // The schema texts in the same wire format (numbers wait in buffer()).
 template <std::string (*F)(std::vector<double>*)>
 std::string wire() {
@@ -132,6 +137,7 @@ val lambertBatch(const val& r1s, const val& r2s, const val& tofs, double mu, int
   apsis::lambertBatch(a.data(), b.data(), t.data(), mu, output(6 * n), n, revs < 0 ? 0 : revs, prograde, lowPath);
   return bufferView();
 }
+#ifndef APSIS_SOLAR_ELSEWHERE
 // The porkchop grid (core/astro/interplanetary.hpp): c3, vinf, dv and tof, each dep x arr
 // row-major by departure, one after the other in one buffer; "input" names the bad input ("" when ok).
 val porkchopGrid(const std::string& from, const std::string& to, const val& depJd, const val& arrJd, double alt1, double alt2) {
@@ -148,6 +154,7 @@ val porkchopGrid(const std::string& from, const std::string& to, const val& depJ
   r.set("data", bufferView());
   return r;
 }
+#endif
 // Ground track (core/astro/groundtrack.hpp): 4 numbers (t s, lat rad, lon rad, r km) per point, then
 // the same for the ticks every tickS seconds; "input" names the bad input ("" when ok).
 val groundTrack(const val& state, double thetaG0, double omega, double mu, double duration, int n, double tickS) {
@@ -175,6 +182,7 @@ apsis::Elements elementsFromState(double rx, double ry, double rz, double vx, do
   return apsis::stateToElements(Eigen::Vector3d(rx, ry, rz), Eigen::Vector3d(vx, vy, vz), mu).el;
 }
 
+#ifndef APSIS_SOLAR_ELSEWHERE
 // The solar view (web/solar3d.mjs), one call per frame: heliocentric ecliptic J2000 in au, from
 // core/astro/ephemeris.hpp. A body or date the core refuses gives NaN (or an empty path).
 // n points of the orbit of body id with its elements at jd, at equal steps of eccentric anomaly
@@ -223,10 +231,15 @@ val earthDistances(const std::string& id, const val& jds) {
   }
   return view(std::move(out));
 }
+#endif
 
 }  // namespace
 
 EMSCRIPTEN_BINDINGS(apsis) {
+  emscripten::function("solveWire", &solveWire);
+  emscripten::function("solveNumbers", &bufferView);
+  emscripten::function("solvesHere", &solvesHere);
+#ifndef APSIS_SOLAR_ONLY
   emscripten::value_object<apsis::Azimuths>("Azimuths")
       .field("ascending", &apsis::Azimuths::ascending)
       .field("descending", &apsis::Azimuths::descending);
@@ -246,8 +259,6 @@ EMSCRIPTEN_BINDINGS(apsis) {
   emscripten::function("launchAzimuths", &launchAzimuths);
   emscripten::function("velocityTriangle", &apsis::velocityTriangle);
   emscripten::function("elementsFromState", &elementsFromState);
-  emscripten::function("solveWire", &solveWire);
-  emscripten::function("solveNumbers", &bufferView);
   emscripten::function("problemsJson", &wire<apsis::problemsToJson>);
   emscripten::function("sitesJson", &wire<apsis::sitesToJson>);
   emscripten::function("orbitsJson", &wire<apsis::orbitsToJson>);
@@ -263,10 +274,16 @@ EMSCRIPTEN_BINDINGS(apsis) {
   emscripten::function("coe2rv", &coe2rv);
   emscripten::function("propagateStates", &propagateStates);
   emscripten::function("lambertBatch", &lambertBatch);
+  emscripten::function("groundTrack", &groundTrack);
+#else
+  // The second module's schema text, to check that it lists its problems as the first does.
+  emscripten::function("problemsJson", &wire<apsis::problemsToJson>);
+#endif
+#ifndef APSIS_SOLAR_ELSEWHERE
   emscripten::function("solarOrbit", &solarOrbit);
   emscripten::function("solarPositions", &solarPositions);
   emscripten::function("solarElements", &solarElements);
   emscripten::function("earthDistances", &earthDistances);
-  emscripten::function("groundTrack", &groundTrack);
   emscripten::function("porkchopGrid", &porkchopGrid);
+#endif
 }

@@ -63,9 +63,39 @@ const TRACK_INPUTS = { points: 'number of points (1 to 100000)', duration: 'dura
  * @param {object} [schema] the catalogue this same module gives ({ problems, units, sites,
  *   presets, orbits, bodies }, as scripts/bundle-web.mjs writes it to dist/apsis-schema.json):
  *   served instead of asking the wasm.
+ * @param {{ solar?: () => Promise<any> }} [more] the page's first module (build/wasm/apsis_split)
+ *   lists the solar system's problems without their solvers and has no solar kernels; solar()
+ *   gives the second module that has them (build/wasm/apsis_solar), on loadSolar(). The whole
+ *   module (apsis_single, wasm/apsis.mjs) needs none.
  */
-export async function createApsisFrom(factory, moduleOptions = {}, schema = null) {
+export async function createApsisFrom(factory, moduleOptions = {}, schema = null, { solar = null } = {}) {
   const m = await factory({ ...moduleOptions });
+  // The module with the solar-system problems' solvers and kernels: this one when it has them.
+  let second = typeof m.porkchopGrid === 'function' ? m : null;
+  let loading = null;
+  const loadSolar = () => {
+    if (second) return Promise.resolve();
+    loading ??= Promise.resolve()
+      .then(() => {
+        if (!solar) throw new Error('this Apsis has no solar-system module to load');
+        return solar();
+      })
+      .then((s) => { second = s; }, (e) => { loading = null; throw e; });
+    return loading;
+  };
+  // Whether each problem's solver is in the first module (asked once an id).
+  const here = new Map();
+  const solvesHere = (id) => {
+    if (here.has(id)) return here.get(id);
+    const yes = m.solvesHere(id);
+    if (here.size < 256) here.set(id, yes);   // the catalogue's ids; any other text is not kept
+    return yes;
+  };
+  const moduleFor = (id) => (second && second !== m && !solvesHere(id) ? second : m);
+  const solarKernel = (name) => {
+    if (!second) throw new Error(`calc.kernels.${name} is in the solar-system module, not loaded yet: await calc.loadSolar() first`);
+    return second[name];
+  };
   const cache = new Map(schema ? Object.entries(schema) : []);
   // Schema texts carry their numbers as "\u0001<index>" strings into one Float64Array.
   const parseWire = (text) => {
@@ -109,9 +139,16 @@ export async function createApsisFrom(factory, moduleOptions = {}, schema = null
       if (typeof problem !== 'string') return failure('problem', 'the problem id must be text such as "orbit.shape"');
       const w = wireInputs(inputs ?? {});
       if (w === null) return failure(null, 'the inputs must be an object of named values, such as {"lat_deg": 28.5}');
+      const mod = moduleFor(problem);
       // solveWire leaves the solution's UTF-8 bytes in wasm memory: one TextDecoder call reads them.
-      return fromWire(JSON.parse(decoder.decode(m.solveWire(problem, w.strings, w.kinds, w.numbers))), m.solveNumbers());
+      return fromWire(JSON.parse(decoder.decode(mod.solveWire(problem, w.strings, w.kinds, w.numbers))), mod.solveNumbers());
     },
+    /** Loads the solar-system module (a no-op when it is in already): solve() of orbit.moid,
+     *  orbit.ephemeris and the interplanetary problems and the solar kernels need it. */
+    loadSolar,
+    /** Whether problem id (an unknown id too) or, with no id, the solar kernels still wait for
+     *  loadSolar(). */
+    needsSolar: (id) => !second && (id === undefined || !solvesHere(String(id))),
     // With `out` the points are written into it (into, above).
     sampleOrbit(pKm, e, n, rMaxKm = 0, out = undefined) {
       return into(m.sampleOrbit(+pKm, +e, n | 0, +rMaxKm), out);
@@ -143,15 +180,15 @@ export async function createApsisFrom(factory, moduleOptions = {}, schema = null
       propagate: (states, dts, mu = earth().mu_km3s2, out = undefined) => into(m.propagateStates(f64(states), f64(dts), +mu), out),
       lambert: (r1s, r2s, tofs, mu = earth().mu_km3s2, { revs = 0, prograde = true, lowPath = true, out } = {}) =>
         into(m.lambertBatch(f64(r1s), f64(r2s), f64(tofs), +mu, revs | 0, !!prograde, !!lowPath), out),
-      solarOrbit: (id, jd, n) => copy(m.solarOrbit(String(id), +jd, n | 0)),
-      solarElements: (id, jd) => copy(m.solarElements(String(id), +jd)),
-      solarPositions: (ids, jd) => copy(m.solarPositions([].concat(ids).join(','), +jd)),
-      earthDistances: (id, jds) => copy(m.earthDistances(String(id), f64(jds))),
+      solarOrbit: (id, jd, n) => copy(solarKernel('solarOrbit')(String(id), +jd, n | 0)),
+      solarElements: (id, jd) => copy(solarKernel('solarElements')(String(id), +jd)),
+      solarPositions: (ids, jd) => copy(solarKernel('solarPositions')([].concat(ids).join(','), +jd)),
+      earthDistances: (id, jds) => copy(solarKernel('earthDistances')(String(id), f64(jds))),
       // The porkchop grid (core/astro/interplanetary.hpp): dep x arr cells, row-major by
       // departure. With `out` (a previous result) its four arrays are written into when their
       // length fits, so a page redrawing while a date is dragged allocates nothing.
       porkchop({ from = 'earth', to, dep_jd, arr_jd, alt1_km = 300, alt2_km } = {}, out = undefined) {
-        const g = m.porkchopGrid(String(from), String(to), f64(dep_jd ?? []), f64(arr_jd ?? []), +alt1_km,
+        const g = solarKernel('porkchopGrid')(String(from), String(to), f64(dep_jd ?? []), f64(arr_jd ?? []), +alt1_km,
           alt2_km === undefined || alt2_km === null ? NaN : +alt2_km);
         if (g.input) return failure(g.input, g.message);
         const d = g.data, n = d.length / 4;

@@ -94,7 +94,8 @@ async function buildPage(rawCalc, live, prerender) {
   // An assignment to answer (the SCORM package's page in its LMS, or a handout's link: asg and
   // student) takes the page's place; web/assignmode.mjs loads only then.
   if (!embed && (document.getElementById('apsis-assignment') || (state.has('asg') && state.has('student')))) {
-    const { startAssignmentMode } = await import('./assignmode.mjs');
+    // Its questions may be the solar system's (wasm/facade.mjs loadSolar).
+    const [{ startAssignmentMode }] = await Promise.all([import('./assignmode.mjs'), calc.loadSolar?.()]);
     // It fills the page's own <main> (not the copy a first view in the HTML is rebuilt in).
     if (await startAssignmentMode({ calc, units, problems }, live, state)) {
       // Its own view, not the calculator's exercise mode (which web/head.mjs may have set).
@@ -199,6 +200,7 @@ async function buildPage(rawCalc, live, prerender) {
   if (embed && !embed.includes(':')) {
     document.body.classList.add('embed');
     const spec = byId.get(embed);
+    if (spec && calc.needsSolar?.(spec.id)) await calc.loadSolar().catch(() => {});   // else the core says it is not loaded
     if (spec) root.replaceChildren(panelFor(spec, { ...panelCtx, addOrbit: null }).el);
     else root.replaceChildren(h('p', { class: 'error', role: 'alert', text: `No problem called “${embed.slice(0, 60)}”. Known: ${[...problems.map((p) => p.id), ...embedNames()].join(', ')}.` }));
     document.documentElement.classList.remove('pre-embed');
@@ -287,6 +289,10 @@ async function buildPage(rawCalc, live, prerender) {
       const before = new Set(built.keys());
       buildAll().then(() => { for (const [k, inst] of built) if (!before.has(k)) inst.print?.(); markWholeParts(document); });
     });
+    // The solar-system module too (the chapters' files are fetched likewise, web/chunkload.mjs),
+    // so that a print can build its parts at once; an opening chapter of Orbits has loaded it.
+    // Not for an embed, which builds only its part.
+    if (!embed) (globalThis.requestIdleCallback ?? setTimeout)(() => calc.loadSolar?.().catch(() => {}), { timeout: 2000 });
     performance.mark('apsis:ready');
   }
   if (embed) postHeight();

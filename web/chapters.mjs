@@ -23,7 +23,12 @@ export function createBuilder(descriptors, sections, built, page, state, embed) 
     if (built.has(d.key)) return Promise.resolve(built.get(d.key));
     if (building.has(d.key)) return building.get(d.key);
     const slot = slots.get(d.key);
-    const done = Promise.resolve(d.create(page)).then((inst) => {
+    // A part of the solar system's waits for its module (wasm/facade.mjs loadSolar); if that
+    // cannot load, the part's place says so instead.
+    const calc = page.calc;
+    const solar = calc?.loadSolar && (d.solar || (d.panel && calc.needsSolar(d.key)));
+    const made = solar ? calc.loadSolar().then(() => d.create(page), (e) => failedPart(d, e)) : Promise.resolve(d.create(page));
+    const done = made.then((inst) => {
       assertPart(d.key, inst);
       inst.applyState?.(state);
       const el = d.panel ? inst.el : h('div', { class: 'block', 'data-part': d.key }, h('h3', { text: d.title }), d.intro ? h('p', { class: 'summary', text: d.intro }) : null, inst.el,
@@ -38,6 +43,11 @@ export function createBuilder(descriptors, sections, built, page, state, embed) 
     });
     building.set(d.key, done);
     return done;
+  }
+
+  /** What stands for a part whose code did not load: its title and why, in its place. */
+  function failedPart(d, e) {
+    return { el: h('p', { class: 'error', role: 'alert', text: `${d.title}: ${e?.message ?? e}` }) };
   }
 
   /** Builds a chapter (once): `first` (a part of it, or its first part) now, the rest one part

@@ -10,6 +10,7 @@ import wasm from './apsis-wasm.js';
 import { compileWasm } from './wasmload.mjs';
 import { start } from './app.mjs';
 import { keepPristine } from './selfpage.mjs';
+import { chunk } from './chunks.mjs';
 
 // The boot marks npm run bench reads as its trace (bench/page.mjs BOOT_MARKS): this bundle
 // starts running here; app.mjs marks apsis:calc, apsis:first-result and apsis:ready.
@@ -28,5 +29,8 @@ start(() => new Promise((resolve, reject) => {
     return {};
   };
   // locateFile keeps the glue from resolving a .wasm URL against import.meta.url (none in the IIFE).
-  createApsisFrom(factory, { instantiateWasm, locateFile: (f) => f }).then(resolve, reject);
+  // The solar system's solvers and kernels: a second module, loaded when a part needs it
+  // (web/solarwasm.mjs; in dist/index.html its own file, apsis-solar.js).
+  const solar = () => chunk('solar', () => import('./solarwasm.mjs')).then((s) => s.createSolarModule());
+  createApsisFrom(factory, { instantiateWasm, locateFile: (f) => f }, null, { solar }).then(resolve, reject);
 }));

@@ -12,6 +12,9 @@
 //   at         'start' or 'end' (default): before or after the chapter's panels
 //   stateKeys  (key) => true for each permalink key it reads and writes
 //   embeds     the embed keys its instance shows, when not just its key
+//   solar      true when it needs the solar-system module (wasm/facade.mjs loadSolar: the solar
+//              kernels, or solves of orbit.moid, orbit.ephemeris or the interplanetary problems),
+//              which the shell loads before create(); a panel's need is asked of the facade
 //   create(page)   → its instance (or a promise of it); page: the shell's context (app.mjs)
 // and create() returns an instance:
 //   el              its element (put in its block)
@@ -84,7 +87,7 @@ export const PARTS = [
     },
   },
   {
-    key: 'plot:solar', chapter: 'orbits', embeds: ['plot:solar'], title: 'Question 4 in 3D: could Halley pass close to the Earth?',
+    key: 'plot:solar', chapter: 'orbits', solar: true, embeds: ['plot:solar'], title: 'Question 4 in 3D: could Halley pass close to the Earth?',
     intro: 'The homework’s planar pair ignores the tilt between the orbits; the real elements do not.',
     create: async (page) => {
       const { createSolarView } = await import('./solar3d.mjs');
@@ -176,7 +179,7 @@ export const PARTS = [
     },
   },
   {
-    key: 'plot:porkchop', chapter: 'interplanetary', title: 'Porkchop plot',
+    key: 'plot:porkchop', chapter: 'interplanetary', solar: true, title: 'Porkchop plot',
     intro: 'Every transfer between two planets over windows of departure and arrival dates (transfer.porkchop): click a cell for its arc in the solar view (Orbits) and its departure hyperbola below.',
     stateKeys: (k) => /^pk(from|to|d0|d1|a0|a1|n|z)$/.test(k),
     create: async (page) => {
@@ -189,7 +192,7 @@ export const PARTS = [
     },
   },
   {
-    key: 'plot:hyperbola', chapter: 'interplanetary', title: 'Departure, capture and flyby hyperbola',
+    key: 'plot:hyperbola', chapter: 'interplanetary', solar: true, title: 'Departure, capture and flyby hyperbola',
     intro: 'The hyperbola of the departure, capture or flyby panel last computed, or of the porkchop cell picked.',
     create: async (page) => {
       const { createHyperbolaPlot } = await chunk('interplanetary', () => import('./hyperbola.mjs'));
@@ -200,7 +203,7 @@ export const PARTS = [
     },
   },
   {
-    key: 'tool:assign', chapter: 'assignments', title: 'Assignments for a class',
+    key: 'tool:assign', chapter: 'assignments', solar: true, title: 'Assignments for a class',
     intro: 'For instructors: every student their own numbers, with the key, handouts, quiz banks and a SCORM package.',
     stateKeys: keysOf('asg'),
     create: async (page) => (await chunk('assignments', () => import('./assignpart.mjs'))).assignmentsPart(page),
@@ -233,6 +236,7 @@ export function assertRegistry(parts, problemIds, chapters) {
     if (typeof p.create !== 'function') fail('create is not a function');
     if (p.stateKeys !== undefined && typeof p.stateKeys !== 'function') fail('stateKeys is not a function');
     if (p.at !== undefined && p.at !== 'start' && p.at !== 'end') fail('at must be start or end');
+    if (p.solar !== undefined && typeof p.solar !== 'boolean') fail('solar must be true or false');
     if (p.embeds !== undefined && !(Array.isArray(p.embeds) && p.embeds.every((k) => typeof k === 'string'))) fail('embeds must be a list of keys');
     if (typeof p.title !== 'string' || !p.title) fail('no title');
   }

@@ -225,13 +225,25 @@ Solution solveDefinition(const ProblemDef& d, const ProblemSpec& spec, const Inp
 
 Solution solveDefinition(const ProblemDef& def, const Inputs& inputs) { return solveDefinition(def, specOf(def), inputs); }
 
+bool solvesHere(std::string_view problemId) {
+  for (std::size_t k = 0; k < registrySize(); ++k)
+    if (problemId == registryBegin()[k]->id) return registryBegin()[k]->solver != nullptr;
+  return false;
+}
+
 Solution solve(std::string_view problemId, const Inputs& inputs) {
   const std::vector<ProblemSpec>& all = specs();
-  for (std::size_t k = 0; k < all.size(); ++k)
-    if (all[k].id == problemId) return solveDefinition(*registryBegin()[k], all[k], inputs);
   Solution s;
   s.ok = false;
   s.errorHasInput = false;
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    if (all[k].id != problemId) continue;
+    if (registryBegin()[k]->solver != nullptr) return solveDefinition(*registryBegin()[k], all[k], inputs);
+    // The page's main module lists the solar system's problems without their solvers, which are
+    // in the second module (APSIS_SOLAR_SOLVER in core/catalog/problem.hpp; wasm/facade.mjs).
+    s.errorMessage = all[k].id + " is solved by the solar-system module, which is not loaded yet";
+    return s;
+  }
   std::string list;
   for (const auto& p : all) list += (list.empty() ? "" : ", ") + p.id;
   s.errorMessage = "unknown problem \"" + std::string(problemId.substr(0, 60)) + "\"; the problems are " + list;

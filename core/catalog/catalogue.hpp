@@ -15,6 +15,10 @@ namespace apsis {
 
 Solution solve(std::string_view problemId, const Inputs& inputs);
 
+// Whether this build has problemId's solver (false for an unknown id, and for a solar-system
+// problem in a build with APSIS_SOLAR_ELSEWHERE: core/catalog/problem.hpp).
+bool solvesHere(std::string_view problemId);
+
 const std::vector<ProblemSpec>& problems();
 const ProblemSpec* findProblem(std::string_view id);
 

@@ -62,6 +62,16 @@ struct ProblemDef {
   int nErrata;
 };
 
+// The solver of a solar-system problem (orbit.moid, orbit.ephemeris and the interplanetary
+// chapter's): the page's first wasm module is built with APSIS_SOLAR_ELSEWHERE, so it lists these
+// problems (their rows, labels and help for the schema) without their code, which is in a second
+// module loaded when a part that needs it is built (CMakeLists.txt, wasm/facade.mjs).
+#ifdef APSIS_SOLAR_ELSEWHERE
+#define APSIS_SOLAR_SOLVER(fn) nullptr
+#else
+#define APSIS_SOLAR_SOLVER(fn) fn
+#endif
+
 #define APSIS_ROWS(a) a, static_cast<int>(sizeof(a) / sizeof((a)[0]))
 #define APSIS_NO_ERRATA nullptr, 0
 

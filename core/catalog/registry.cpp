@@ -4,8 +4,11 @@
 // exactly one file of core/catalog/problems/ and appears in no other core file.
 #include "registry.hpp"
 
-// X(symbol) for each problem, in catalogue order.
-#define APSIS_PROBLEMS(X)      \
+// X(symbol) for each problem, in catalogue order; S(symbol) for a problem of the solar system,
+// whose solver the page's first wasm module leaves to its second (core/catalog/problem.hpp
+// APSIS_SOLAR_SOLVER; CMakeLists.txt): that second module, built with APSIS_SOLAR_ONLY, lists
+// the S problems alone. Every other build lists both, in this order.
+#define APSIS_PROBLEMS(X, S)      \
   X(kOrbitShape)             \
   X(kOrbitTwoPoints)         \
   X(kOrbitFromState)         \
@@ -23,28 +26,34 @@
   X(kOrbitPropagate)         \
   X(kOrbitTimeOfFlight)      \
   X(kOrbitLambert)           \
-  X(kOrbitMoid)              \
-  X(kOrbitEphemeris)         \
+  S(kOrbitMoid)              \
+  S(kOrbitEphemeris)         \
   X(kLaunchWindow)           \
   X(kOrbitJ2)                \
   X(kRocketEquation)         \
   X(kRocketStaging)          \
-  X(kTransferDeparture)      \
-  X(kTransferCapture)        \
-  X(kManeuverFlyby)          \
-  X(kTransferInterplanetary) \
-  X(kTransferPorkchop)       \
+  S(kTransferDeparture)      \
+  S(kTransferCapture)        \
+  S(kManeuverFlyby)          \
+  S(kTransferInterplanetary) \
+  S(kTransferPorkchop)       \
   /* one line a problem, each ending in a backslash, so that a new line touches no other */
 
 namespace apsis {
 
 #define APSIS_DECLARE(sym) extern const ProblemDef sym;
-APSIS_PROBLEMS(APSIS_DECLARE)
+APSIS_PROBLEMS(APSIS_DECLARE, APSIS_DECLARE)
 #undef APSIS_DECLARE
 
 namespace {
 #define APSIS_ENTRY(sym) &sym,
-const ProblemDef* const kRegistry[] = {APSIS_PROBLEMS(APSIS_ENTRY)};
+#define APSIS_NONE(sym)
+#ifdef APSIS_SOLAR_ONLY
+const ProblemDef* const kRegistry[] = {APSIS_PROBLEMS(APSIS_NONE, APSIS_ENTRY)};
+#else
+const ProblemDef* const kRegistry[] = {APSIS_PROBLEMS(APSIS_ENTRY, APSIS_ENTRY)};
+#endif
+#undef APSIS_NONE
 #undef APSIS_ENTRY
 }  // namespace
 

@@ -784,7 +784,8 @@ test('the shipped code runs no strings, loads and sends nothing and stores nothi
   const sources = [
     ...readdirSync(`${root}web`).filter((f) => f.endsWith('.mjs')).map((f) => [`web/${f}`, loaderOut(`web/${f}`, withoutComments(read(`${root}web/${f}`))), false]),
     ['dist/apsis.js', loaderOut('dist/apsis.js', read(`${dist}apsis.js`)), true],
-    ...CHAPTER_FILES.map((f) => [`dist/${f}`, loaderOut(`dist/${f}`, read(`${dist}${f}`)), false]),
+    // apsis-solar.js is the second wasm module (web/solarwasm.mjs): its glue, and its bytes as base64.
+    ...CHAPTER_FILES.map((f) => [`dist/${f}`, loaderOut(`dist/${f}`, withoutBase64(read(`${dist}${f}`))), f === 'apsis-solar.js']),
     ['dist/apsis-wasm.js', early, false],
     ['dist/apsis-head.js', read(`${dist}apsis-head.js`), false],
     ['dist/apsis.html <script>', withoutBase64(inline), true],
@@ -811,9 +812,12 @@ test('the shipped code runs no strings, loads and sends nothing and stores nothi
   assert.match(read(`${root}web/entry.mjs`), /instantiateWasm/, 'entry.mjs gives the glue instantiateWasm, so the glue fetches nothing');
   assert.deepEqual(found, []);
 
-  // The glue as Emscripten wrote it (build/wasm/apsis_split.mjs, before esbuild): embind built
-  // with -sDYNAMIC_EXECUTION=0 makes its invokers from closures, never from strings.
-  const glue = read(`${root}build/wasm/apsis_split.mjs`);
-  for (const re of [/new\s+Function/, /\beval\b/, /(?<!new\s*)\bFunction\s*\(/, /innerHTML|document\.write/]) assert.doesNotMatch(glue, re, `build/wasm/apsis_split.mjs: ${re}`);
-  t.diagnostic(`build/wasm/apsis_split.mjs: ${[...glue.matchAll(NETWORK)].length} fetch/XMLHttpRequest, createNamedFunction ${/function createNamedFunction\(name,body\)\{name=makeLegalFunctionName\(name\);return function\(/.test(glue) ? 'returns a closure' : 'CHANGED'}`);
+  // The glue as Emscripten wrote it (build/wasm/apsis_split.mjs and the page's other two modules,
+  // before esbuild): embind built with -sDYNAMIC_EXECUTION=0 makes its invokers from closures,
+  // never from strings.
+  for (const name of ['apsis_split', 'apsis_solar', 'apsis_whole']) {
+    const glue = read(`${root}build/wasm/${name}.mjs`);
+    for (const re of [/new\s+Function/, /\beval\b/, /(?<!new\s*)\bFunction\s*\(/, /innerHTML|document\.write/]) assert.doesNotMatch(glue, re, `build/wasm/${name}.mjs: ${re}`);
+    t.diagnostic(`build/wasm/${name}.mjs: ${[...glue.matchAll(NETWORK)].length} fetch/XMLHttpRequest, createNamedFunction ${/function createNamedFunction\(name,body\)\{name=makeLegalFunctionName\(name\);return function\(/.test(glue) ? 'returns a closure' : 'CHANGED'}`);
+  }
 });

@@ -35,7 +35,7 @@ function newest(dir) {
 /** dist/ as the tests need it: rebuilt from web/ when stale (npm test has just built it). */
 export async function ensureDist() {
   const out = `${dist}apsis.html`;
-  const stale = !existsSync(out) || statSync(out).mtimeMs < Math.max(newest(`${root}web`), newest(`${root}wasm`), statSync(`${root}build/wasm/apsis_split.wasm`).mtimeMs);
+  const stale = !existsSync(out) || statSync(out).mtimeMs < Math.max(newest(`${root}web`), newest(`${root}wasm`), ...['apsis_split', 'apsis_solar', 'apsis_whole'].map((m) => statSync(`${root}build/wasm/${m}.wasm`).mtimeMs));
   if (stale) {
     const { bundleWeb } = await import('../../scripts/bundle-web.mjs');
     await bundleWeb({ quiet: true });

@@ -157,7 +157,7 @@ TEST(Layout, TheRegistryListsEveryProblemFileOnce) {
     }
   }
   const std::string registry = codeOnly(readAll(kCatalog / "registry.cpp"));
-  const std::regex entry(R"(X\((k\w+)\))");
+  const std::regex entry(R"([XS]\((k\w+)\))");
   std::vector<std::string> listed;
   for (auto it = std::sregex_iterator(registry.begin(), registry.end(), entry); it != std::sregex_iterator(); ++it)
     listed.push_back((*it)[1]);

@@ -103,3 +103,34 @@ test('the place a link names: at= a part or a chapter, or an old anchor; nothing
   assert.equal(at('#p-nowhere'), null);
   assert.equal(at('#%E0%A4%A'), null, 'a malformed escape');
 });
+
+test('a part of the solar system\'s is made once its module is loaded; if it cannot load, its place says why', async () => {
+  const order = [];
+  let fail = false;
+  const calc = {
+    loadSolar: () => { order.push('load'); return fail ? Promise.reject(new Error('apsis-solar.js did not load')) : Promise.resolve(); },
+    needsSolar: (id) => id === 'p.sun',
+  };
+  const mk = (key, extra = {}) => ({ key, chapter: 'one', title: `Title ${key}`, create: () => { order.push(key); return { el: document.createElement('canvas') }; }, ...extra });
+  const list = [mk('plot:sun', { solar: true }), mk('p.sun', { panel: true }), mk('p.plain', { panel: true })];
+  const build = () => {
+    const descriptors = new Map(list.map((d) => [d.key, d]));
+    const s = document.createElement('section');
+    const b = createBuilder(descriptors, new Map([['one', s]]), new Map(), { calc }, new Map(), null);
+    for (const d of list) s.append(b.slots.get(d.key));
+    return { b, s, descriptors };
+  };
+  const { b, descriptors } = build();
+  for (const k of ['plot:sun', 'p.sun', 'p.plain']) await b.buildPart(descriptors.get(k));
+  // The drawing marked solar and the panel whose problem needs it wait for the module; the other does not.
+  assert.deepEqual(order, ['load', 'plot:sun', 'load', 'p.sun', 'p.plain']);
+  order.length = 0;
+  fail = true;
+  const broken = build();
+  const inst = await broken.b.buildPart(broken.descriptors.get('plot:sun'));
+  assert.deepEqual(order, ['load'], 'not created');
+  assert.equal(inst.el.getAttribute('role'), 'alert');
+  assert.equal(broken.s.querySelector('[data-part="plot:sun"] p.error').textContent, 'Title plot:sun: apsis-solar.js did not load');
+  await broken.b.buildPart(broken.descriptors.get('p.plain'));
+  assert.deepEqual(order, ['load', 'p.plain'], 'the rest is built');
+});

@@ -34,6 +34,9 @@ test('the registry refuses what the shell could not walk', () => {
   assert.throws(() => assertRegistry([{ ...ok, create: null }], ids, chapters), /create/);
   assert.throws(() => assertRegistry([{ ...ok, stateKeys: ['obody'] }], ids, chapters), /stateKeys/);
   assert.throws(() => assertRegistry([{ ...ok, at: 'middle' }], ids, chapters), /at must be/);
+  assert.throws(() => assertRegistry([{ ...ok, solar: 'yes' }], ids, chapters), /solar must be/);
+  // The parts that need the solar-system module say so (web/chapters.mjs loads it first).
+  assert.deepEqual(PARTS.filter((p) => p.solar).map((p) => p.key), ['plot:solar', 'plot:porkchop', 'plot:hyperbola', 'tool:assign']);
   assert.throws(() => assertRegistry([{ ...ok, key: 'Plot Orbit' }], ids, chapters), /key/);
 });
 

@@ -61,6 +61,6 @@ extern const ProblemDef kManeuverFlyby = {
     APSIS_ROWS(kIn), APSIS_ROWS(kOut),
     // Curtis (2014) Example 8.6: the Venus flyby at 300 km altitude (v_inf from its pre-flyby ellipse, the contract's constants).
     "body=venus vinf_kms=3.7346 altp_km=300",
-    solve, kNeedMuAndRadius, APSIS_NO_ERRATA};
+    APSIS_SOLAR_SOLVER(solve), kNeedMuAndRadius, APSIS_NO_ERRATA};
 
 }  // namespace apsis

@@ -159,6 +159,6 @@ extern const ProblemDef kOrbitEphemeris = {
     APSIS_ROWS(kIn), APSIS_ROWS(kOut),
     // Halley's comet near its closest approach to the Earth in 1986.
     "orbit=halley utc=1986-04-11",
-    solve, kNeedMuAndRadius, APSIS_NO_ERRATA};
+    APSIS_SOLAR_SOLVER(solve), kNeedMuAndRadius, APSIS_NO_ERRATA};
 
 }  // namespace apsis

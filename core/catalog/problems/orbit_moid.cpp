@@ -151,6 +151,6 @@ extern const ProblemDef kOrbitMoid = {
     APSIS_ROWS(kIn), APSIS_ROWS(kOut),
     // AAE 251 Assignment 3, Question 4 with the comet's real orbit (JPL SBDB, solution JPL#75).
     "orbit1=earth orbit2=halley",
-    solve, kNeedMuAndRadius, APSIS_NO_ERRATA};
+    APSIS_SOLAR_SOLVER(solve), kNeedMuAndRadius, APSIS_NO_ERRATA};
 
 }  // namespace apsis

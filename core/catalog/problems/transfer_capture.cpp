@@ -77,6 +77,6 @@ extern const ProblemDef kTransferCapture = {
     APSIS_ROWS(kIn), APSIS_ROWS(kOut),
     // Curtis (2014) Example 8.4's arrival at Mars (v_inf 2.648 km/s) into an orbit of e 0.4.
     "body=mars vinf_kms=2.648 altp_km=2000 e=0.4",
-    solve, kNeedMuAndRadius, APSIS_NO_ERRATA};
+    APSIS_SOLAR_SOLVER(solve), kNeedMuAndRadius, APSIS_NO_ERRATA};
 
 }  // namespace apsis

@@ -75,6 +75,6 @@ extern const ProblemDef kTransferDeparture = {
     APSIS_ROWS(kIn), APSIS_ROWS(kOut),
     // Curtis (2014) Example 8.3: to Mars from a 300 km orbit (v_inf 2.943 km/s; the example's mu 398600 and R 6378 km).
     "alt_km=300 vinf_kms=2.943 mu_km3s2=398600 radius_km=6378",
-    solve, kNeedMuAndRadius, APSIS_NO_ERRATA};
+    APSIS_SOLAR_SOLVER(solve), kNeedMuAndRadius, APSIS_NO_ERRATA};
 
 }  // namespace apsis

@@ -120,6 +120,6 @@ extern const ProblemDef kTransferInterplanetary = {
     APSIS_ROWS(kIn), APSIS_ROWS(kOut),
     // Curtis (2014) Examples 8.3 and 8.4: Earth to Mars from a 300 km orbit, captured at 300 km.
     "to=mars alt1_km=300 alt2_km=300",
-    solve, kNeedMuAndRadius, APSIS_NO_ERRATA};
+    APSIS_SOLAR_SOLVER(solve), kNeedMuAndRadius, APSIS_NO_ERRATA};
 
 }  // namespace apsis

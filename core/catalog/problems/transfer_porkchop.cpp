@@ -217,6 +217,6 @@ extern const ProblemDef kTransferPorkchop = {
     APSIS_ROWS(kIn), APSIS_ROWS(kOut),
     // Mars 2005: the Mars Reconnaissance Orbiter's window (it left on 2005-08-12 and arrived on 2006-03-10).
     "to=mars dep_start=2005-06-20 dep_end=2005-11-07 arr_start=2005-12-01 arr_end=2006-12-31 alt1_km=300 alt2_km=400",
-    solve, kNeedMuAndRadius, APSIS_NO_ERRATA};
+    APSIS_SOLAR_SOLVER(solve), kNeedMuAndRadius, APSIS_NO_ERRATA};
 
 }  // namespace apsis
