@@ -503,7 +503,9 @@ test(`${EDITS} seeded random edits: no errors, requests, violations or injection
     t.diagnostic(`memory after ${n} edits: JS heap ${m.jsHeap} B, Blink heap ${m.blinkHeap} B, wasm ${m.wasm} B, DOM nodes ${m.nodes}, listeners ${m.listeners}`);
   }
   t.diagnostic(`memory change 100 → ${EDITS}: JS heap ${(100 * rel(m1000.jsHeap, m100.jsHeap)).toFixed(1)}%, wasm ${m1000.wasm - m100.wasm} B, Blink heap ${(100 * rel(m1000.blinkHeap, m100.blinkHeap)).toFixed(1)}%`);
-  check(m100.wasmMemories === 1, `found ${m100.wasmMemories} wasm memories`);
+  // One memory a module: the first (apsis-wasm.js) and the solar system's (apsis-solar.js, which
+  // the Orbits chapter's MOID panel has loaded by now); none made afresh by the edits.
+  check(m100.wasmMemories === 2 && m1000.wasmMemories === 2, `found ${m100.wasmMemories}, then ${m1000.wasmMemories} wasm memories, not the two modules' one each`);
   check(m1000.wasm - m100.wasm <= WASM_GROWTH_BYTES, `wasm memory grew from ${m100.wasm} to ${m1000.wasm} B`);
   check(m1000.wasm <= 16 * 2 ** 20, `wasm memory ${m1000.wasm} B is over 16 MiB`);
   check(Math.abs(rel(m1000.jsHeap, m100.jsHeap)) <= MEMORY_TOLERANCE, `JS heap ${m100.jsHeap} → ${m1000.jsHeap} B, more than ${100 * MEMORY_TOLERANCE}% apart`);

@@ -130,9 +130,10 @@ test('dist/index.html from file://: classic scripts load, Question 1 computes, n
   // The three of the HTML, and the chapters' files (classic too, added to <head> as their
   // chapters were built).
   const scripts = await p.page.locator('script').evaluateAll((els) => els.map((e) => [e.getAttribute('src'), e.type]));
-  const chapter = (src) => /^apsis-(launch|transfers|interplanetary|assignments)\.js$/.test(src);
+  // (apsis-solar.js, the solar system's wasm module, comes the same way.)
+  const chapter = (src) => /^apsis-(launch|transfers|interplanetary|assignments|solar)\.js$/.test(src);
   assert.deepEqual(scripts.filter(([src]) => !chapter(src)), [['apsis-head.js', ''], ['apsis-wasm.js', ''], ['apsis.js', '']]);
-  assert.deepEqual(scripts.filter(([src]) => chapter(src)).map(([src, type]) => `${src} ${type}`).sort(), ['assignments', 'interplanetary', 'launch', 'transfers'].map((n) => `apsis-${n}.js `));
+  assert.deepEqual(scripts.filter(([src]) => chapter(src)).map(([src, type]) => `${src} ${type}`).sort(), ['assignments', 'interplanetary', 'launch', 'solar', 'transfers'].map((n) => `apsis-${n}.js `));
   for (const [k, v] of [['rp_km', 7000], ['ra_km', 10000], ['nu_deg', 90], ['constants', 'course']]) await fill(p.page, 'orbit.shape', k, v);
   near(await output(p.page, 'orbit.shape', 'alt_km'), 1855.29, 0.05, 'Q1 altitude (shown as 1855.3)');
   near(await output(p.page, 'orbit.shape', 'e'), 0.1765, 5e-5, 'Q1 e');
@@ -142,7 +143,7 @@ test('dist/index.html from file://: classic scripts load, Question 1 computes, n
 });
 
 test('the server sends the CSP and the right types', async () => {
-  for (const [path, type] of [['', 'text/html'], ['apsis-head.js', 'text/javascript'], ['apsis.js', 'text/javascript'], ['apsis-launch.js', 'text/javascript'], ['apsis-wasm.js', 'text/javascript'], ['apsis.css', 'text/css']]) {
+  for (const [path, type] of [['', 'text/html'], ['apsis-head.js', 'text/javascript'], ['apsis.js', 'text/javascript'], ['apsis-launch.js', 'text/javascript'], ['apsis-solar.js', 'text/javascript'], ['apsis-wasm.js', 'text/javascript'], ['apsis.css', 'text/css']]) {
     const r = await fetch(env.url + path);
     assert.equal(r.status, 200, path);
     assert.ok(r.headers.get('content-type').startsWith(type), `${path}: ${r.headers.get('content-type')}`);
