@@ -10,8 +10,9 @@
 // report, timeout or out-of-memory fails the run and names its input in build/fuzz/findings/:
 // turn it into a named regression test (tests/core/regression_test.cpp) and add it to the seed
 // corpus. A fuzzer that could not run, or died without a report, is a runner error, not a finding.
-import { spawnSync } from 'node:child_process';
-import { closeSync, cpSync, existsSync, mkdirSync, openSync, readFileSync, readdirSync, rmSync, statSync } from 'node:fs';
+import { spawn } from 'node:child_process';
+import { closeSync, cpSync, existsSync, mkdirSync, openSync, readFileSync, readdirSync, renameSync, rmSync, statSync } from 'node:fs';
+import { availableParallelism } from 'node:os';
 import { dirname, join, relative } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { runFuzzer } from './fuzz-runner.mjs';
@@ -44,19 +45,62 @@ const newest = (files) => Math.max(...files.map((f) => statSync(f).mtimeMs));
 const rel = (p) => relative(root, p);
 const count = (n) => (n == null ? '?' : n.toLocaleString('en-US'));
 
-function build(t) {
+const FLAGS = ['-std=c++17', '-O1', '-g', '-fsanitize=fuzzer-no-link,address,undefined', '-fno-sanitize-recover=undefined',
+  '-DEIGEN_MPL2_ONLY', `-I${join(root, 'core/astro')}`, `-I${join(root, 'core/catalog')}`, `-I${join(root, 'wasm')}`, '-I/usr/include/eigen3'];
+const logTail = (log) => readFileSync(log, 'utf8').split('\n').slice(0, 40).join('\n') + '\n';
+
+/** Runs clang++-14 with args, its output to log: resolves to the exit status (or an error). */
+function clang(args, log) {
+  return new Promise((resolve) => {
+    const fd = openSync(log, 'w');
+    const c = spawn('clang++-14', args, { stdio: ['ignore', fd, fd] });
+    c.on('error', (e) => { closeSync(fd); resolve(e); });
+    c.on('close', (status) => { closeSync(fd); resolve(status); });
+  });
+}
+
+/** The core's objects, each compiled once for every target, as many at a time as there are
+ *  cores (one clang++ for all the sources compiled them one after another, once per target: two
+ *  minutes of a clean run's fuzz step). A source is compiled again when it or a header is newer. */
+async function coreObjects() {
+  const dir = join(out, 'obj');
+  mkdirSync(dir, { recursive: true });
+  const hdr = newest(headers);
+  const jobs = core.map((src) => ({ src, obj: join(dir, `${rel(src).replace(/[\\/]/g, '_')}.o`) }));
+  const todo = jobs.filter(({ src, obj }) => !existsSync(obj) || statSync(obj).mtimeMs < Math.max(hdr, statSync(src).mtimeMs));
+  if (todo.length) process.stdout.write(`fuzz: compiling ${todo.length} core sources, ${availableParallelism()} at a time … `);
+  let bad = null;
+  const worker = async () => {
+    for (let j; !bad && (j = todo.shift());) {
+      const log = `${j.obj}.log`;
+      const r = await clang([...FLAGS, '-c', j.src, '-o', `${j.obj}.tmp`], log);
+      if (r !== 0) { bad = { src: j.src, log, r }; rmSync(`${j.obj}.tmp`, { force: true }); }
+      else renameSync(`${j.obj}.tmp`, j.obj);
+    }
+  };
+  const n = todo.length;
+  await Promise.all(Array.from({ length: availableParallelism() }, worker));
+  if (bad) {
+    console.log(bad.r instanceof Error ? `failed: ${bad.r.message}` : `${rel(bad.src)} failed (status ${bad.r}), see ${rel(bad.log)}`);
+    if (!(bad.r instanceof Error)) process.stderr.write(logTail(bad.log));
+    return null;
+  }
+  if (n) console.log('done');
+  return jobs.map((j) => j.obj);
+}
+
+/** Target t linked from its source and the core's objects (null if either does not build). */
+async function build(t, objects) {
   const src = join(root, `tests/fuzz/fuzz_${t}.cpp`);
   const bin = join(out, `fuzz_${t}`);
-  if (existsSync(bin) && statSync(bin).mtimeMs >= newest([src, ...core, ...headers])) return bin;
+  if (!objects) return null;
+  if (existsSync(bin) && statSync(bin).mtimeMs >= newest([src, ...objects, ...headers])) return bin;
   process.stdout.write(`fuzz: building fuzz_${t} … `);
   const log = join(out, `build-${t}.log`);
-  const fd = openSync(log, 'w');
-  const b = spawnSync('clang++-14', ['-std=c++17', '-O1', '-g', '-fsanitize=fuzzer,address,undefined', '-fno-sanitize-recover=undefined',
-    '-DEIGEN_MPL2_ONLY', `-I${join(root, 'core/astro')}`, `-I${join(root, 'core/catalog')}`, `-I${join(root, 'wasm')}`, '-I/usr/include/eigen3', src, ...core, '-o', bin], { stdio: ['ignore', fd, fd] });
-  closeSync(fd);
-  if (b.status !== 0) {
-    console.log(b.error ? `failed: ${b.error.message}` : `failed (status ${b.status}), see ${rel(log)}`);
-    process.stderr.write(readFileSync(log, 'utf8').split('\n').slice(0, 40).join('\n') + '\n');
+  const r = await clang([...FLAGS, '-fsanitize=fuzzer', src, ...objects, '-o', bin], log);
+  if (r !== 0) {
+    console.log(r instanceof Error ? `failed: ${r.message}` : `failed (status ${r}), see ${rel(log)}`);
+    if (!(r instanceof Error)) process.stderr.write(logTail(log));
     return null;
   }
   console.log('done');
@@ -64,8 +108,9 @@ function build(t) {
 }
 
 let failed = 0;
+const objects = await coreObjects();
 for (const t of targets) {
-  const bin = build(t);
+  const bin = await build(t, objects);
   if (!bin) {
     failed++;
     console.log(`fuzz: ${t}: RUNNER ERROR: the target did not build`);
