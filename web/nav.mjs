@@ -53,7 +53,7 @@ export function bindContents(nav, entries, go) {
     setOpen(false);
     go(a.dataset.go);
   });
-  let found = [], chosen = -1;
+  let found = [], chosen = -1, closing = 0;
   const choose = (i) => {
     chosen = i;
     [...results.children].forEach((li, k) => li.setAttribute('aria-selected', String(k === i)));
@@ -61,6 +61,7 @@ export function bindContents(nav, entries, go) {
     else box.removeAttribute('aria-activedescendant');
   };
   const show = () => {
+    clearTimeout(closing);
     found = search(entries, box.value);
     results.replaceChildren(...(found.length ? found.map((e, k) => h('li', { role: 'option', id: `found-${k}`, 'data-go': e.key, 'aria-selected': 'false' },
       e.question ? h('span', { class: 'qnum', text: `${e.question} · ` }) : null, e.title, ' ', h('code', { class: 'pid', text: e.key })))
@@ -82,7 +83,10 @@ export function bindContents(nav, entries, go) {
       if (found[chosen]) goTo(found[chosen]);
     } else if (e.key === 'Escape') close();
   });
-  box.addEventListener('blur', () => setTimeout(close, 150));
+  // Leaving the box closes the list a moment later (a click on a choice lands first); coming
+  // back to it before then keeps it open, so an old blur cannot close the list of a new search.
+  box.addEventListener('blur', () => { closing = setTimeout(close, 150); });
+  box.addEventListener('focus', () => clearTimeout(closing));
   results.addEventListener('mousedown', (e) => e.preventDefault());   // keep the focus in the box
   results.addEventListener('click', (e) => { const li = e.target.closest('li[data-go]'); if (li) goTo(entries.find((x) => x.key === li.dataset.go)); });
   // "/" anywhere but in a field focuses the search.
