@@ -671,9 +671,10 @@ test('hostile permalinks inject nothing, pollute no prototype, raise nothing and
   // All but the 100 KB ones are short enough for the page to read them (and not ignore them whole).
   for (const [name, hash] of corpus) if (!/100 KB/.test(name)) assert.ok(hash.length <= MAX_HASH_CHARS, `${name}: ${hash.length} characters`);
   const fails = [];
-  // Every hash on dist/index.html; a third of them on dist/apsis.html as well (same server, CSP
-  // header plus its inline hashes).
-  const loads = [...corpus.map(([n, h]) => [n, h, 'index']), ...corpus.filter((_, i) => i % 3 === 0).map(([n, h]) => [n, h, 'single'])];
+  // Each hash on one of the two pages: a third of them on dist/apsis.html (same server, CSP
+  // header plus its inline hashes), the rest on dist/index.html. (Each on both took 40 loads,
+  // 105 s of the suite; the pages read the hash with the same code.)
+  const loads = corpus.map(([n, h], i) => [n, h, i % 3 === 0 ? 'single' : 'index']);
   // Two pages load the hashes in turn, each hash as a new document.
   const queue = loads.slice();
   const worker = async () => {
