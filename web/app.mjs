@@ -94,8 +94,9 @@ async function buildPage(rawCalc, live, prerender) {
   // An assignment to answer (the SCORM package's page in its LMS, or a handout's link: asg and
   // student) takes the page's place; web/assignmode.mjs loads only then.
   if (!embed && (document.getElementById('apsis-assignment') || (state.has('asg') && state.has('student')))) {
-    // Its questions may be the solar system's (wasm/facade.mjs loadSolar).
-    const [{ startAssignmentMode }] = await Promise.all([import('./assignmode.mjs'), calc.loadSolar?.()]);
+    // Its questions may be the solar system's (wasm/facade.mjs loadSolar); if that module cannot
+    // load, those questions say so (the core's message) and the others work.
+    const [{ startAssignmentMode }] = await Promise.all([import('./assignmode.mjs'), calc.loadSolar?.().catch(() => {})]);
     // It fills the page's own <main> (not the copy a first view in the HTML is rebuilt in).
     if (await startAssignmentMode({ calc, units, problems }, live, state)) {
       // Its own view, not the calculator's exercise mode (which web/head.mjs may have set).
