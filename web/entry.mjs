@@ -7,7 +7,7 @@
 import factory from '../build/wasm/apsis_split.mjs';
 import { createApsisFrom } from '../wasm/facade.mjs';
 import wasm from './apsis-wasm.js';
-import { compileWasm } from './wasmload.mjs';
+import { compileWasm, instantiateFrom } from './wasmload.mjs';
 import { start } from './app.mjs';
 import { keepPristine } from './selfpage.mjs';
 import { chunk } from './chunks.mjs';
@@ -22,15 +22,10 @@ keepPristine();
 // the bytes' text, compiled from here.
 const compiled = typeof wasm === 'string' ? compileWasm(wasm) : wasm;
 
-start(() => new Promise((resolve, reject) => {
-  if (!compiled) return reject(new Error('apsis-wasm.js did not load (it belongs next to index.html)'));
-  const instantiateWasm = (imports, receiveInstance) => {
-    compiled.then((module) => WebAssembly.instantiate(module, imports).then((instance) => receiveInstance(instance, module))).catch(reject);
-    return {};
-  };
-  // locateFile keeps the glue from resolving a .wasm URL against import.meta.url (none in the IIFE).
+start(() => {
+  if (!compiled) return Promise.reject(new Error('apsis-wasm.js did not load (it belongs next to index.html)'));
   // The solar system's solvers and kernels: a second module, loaded when a part needs it
   // (web/solarwasm.mjs; in dist/index.html its own file, apsis-solar.js).
   const solar = () => chunk('solar', () => import('./solarwasm.mjs')).then((s) => s.createSolarModule());
-  createApsisFrom(factory, { instantiateWasm, locateFile: (f) => f }, null, { solar }).then(resolve, reject);
-}));
+  return instantiateFrom((o) => createApsisFrom(factory, o, null, { solar }), compiled);
+});

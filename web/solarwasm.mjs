@@ -7,19 +7,7 @@
 // then (web/chunkload.mjs); in dist/apsis.html its bytes are inline and compiled then.
 import factory from '../build/wasm/apsis_solar.mjs';
 import wasm from './apsis-solar-wasm.js';
-import { compileWasm } from './wasmload.mjs';
+import { compileWasm, instantiateFrom } from './wasmload.mjs';
 
 /** A promise of the instantiated second module. */
-export function createSolarModule() {
-  return new Promise((resolve, reject) => {
-    const compiled = compileWasm(wasm);
-    factory({
-      instantiateWasm(imports, receiveInstance) {
-        compiled.then((module) => WebAssembly.instantiate(module, imports).then((instance) => receiveInstance(instance, module))).catch(reject);
-        return {};
-      },
-      // No .wasm URL is resolved (none in an IIFE; the bytes are above).
-      locateFile: (f) => f,
-    }).then(resolve, reject);
-  });
-}
+export const createSolarModule = () => instantiateFrom(factory, compileWasm(wasm));

@@ -15,3 +15,16 @@ export function compileWasm(gzipBase64) {
   const wasm = new Blob([bytesOf(gzipBase64)]).stream().pipeThrough(new DecompressionStream('gzip'));
   return WebAssembly.compileStreaming(new Response(wasm, { headers: { 'Content-Type': 'application/wasm' } }));
 }
+
+/** An Emscripten module from its factory (MODULARIZE=1) over `compiled` (a promise of the
+ *  WebAssembly.Module): instantiated when the glue asks, no .wasm URL resolved (there is none in
+ *  an IIFE), and any failure a rejection. */
+export function instantiateFrom(factory, compiled, options = {}) {
+  return new Promise((resolve, reject) => {
+    const instantiateWasm = (imports, receiveInstance) => {
+      compiled.then((module) => WebAssembly.instantiate(module, imports).then((instance) => receiveInstance(instance, module))).catch(reject);
+      return {};
+    };
+    factory({ ...options, instantiateWasm, locateFile: (f) => f }).then(resolve, reject);
+  });
+}

@@ -812,7 +812,9 @@ test('the shipped code runs no strings, loads and sends nothing and stores nothi
     for (const m of outside) found.push(`${f}: network outside the Emscripten glue: …${text.slice(Math.max(0, m.index - 40), m.index + 40)}…`);
     if (bundled) t.diagnostic(`${f}: Emscripten glue ${glue[1] - glue[0]} characters; in it ${net.length - outside.length} fetch/XMLHttpRequest (its readAsync/readBinary/instantiateAsync loaders, dead here) and no string evaluation`);
   }
-  assert.match(read(`${root}web/entry.mjs`), /instantiateWasm/, 'entry.mjs gives the glue instantiateWasm, so the glue fetches nothing');
+  // Both modules get instantiateWasm from web/wasmload.mjs instantiateFrom, so the glue fetches nothing.
+  assert.match(read(`${root}web/wasmload.mjs`), /instantiateWasm/, 'wasmload.mjs gives the glue instantiateWasm');
+  for (const f of ['entry.mjs', 'solarwasm.mjs']) assert.match(read(`${root}web/${f}`), /instantiateFrom\(/, `${f} makes its module through instantiateFrom`);
   assert.deepEqual(found, []);
 
   // The glue as Emscripten wrote it (build/wasm/apsis_split.mjs and the page's other two modules,
