@@ -55,77 +55,40 @@ export async function bundleWeb({ out = `${root}dist`, facade, quiet = false } =
   }
   const wasmBytes = await readFile(`${wasmDir}apsis_split.wasm`);
   const wasmBase64 = gzipSync(wasmBytes, { level: 9 }).toString('base64');
-  // The second module's bytes (web/solarwasm.mjs), in its chapter file or inline in apsis.html.
-  const solarBase64 = gzipSync(await readFile(`${wasmDir}apsis_solar.wasm`), { level: 9 }).toString('base64');
-  const solarBytes = {
-    name: 'solar-wasm',
-    setup(b) {
-      b.onResolve({ filter: /^\.\/apsis-solar-wasm\.js$/ }, () => ({ path: 'apsis-solar-wasm.js', namespace: 'solar-wasm' }));
-      b.onLoad({ filter: /.*/, namespace: 'solar-wasm' }, () => ({ contents: `export default "${solarBase64}";\n`, loader: 'js' }));
-    },
-  };
   const schema = await schemaText(wasmBytes);
-  const wasmModule = `export default "${wasmBase64}";\n`;
-  // dist/apsis.html has every byte inline anyway: one module with everything (apsis_whole), not
-  // the site's two, which would repeat the catalogue's machinery (CMakeLists.txt).
-  const wholeBase64 = gzipSync(await readFile(`${wasmDir}apsis_whole.wasm`), { level: 9 }).toString('base64');
-  const wholeModule = {
-    name: 'whole-module',
-    setup(b) {
-      b.onResolve({ filter: /build\/wasm\/apsis_split\.mjs$/ }, () => ({ path: `${wasmDir}apsis_whole.mjs` }));
-      b.onResolve({ filter: /^\.\/solarwasm\.mjs$/ }, () => ({ path: 'solarwasm.mjs', namespace: 'no-solar' }));
-      b.onLoad({ filter: /.*/, namespace: 'no-solar' }, () => ({ contents: 'export function createSolarModule() { throw new Error("the whole module has the solar code"); }\n', loader: 'js' }));
-      b.onResolve({ filter: /^\.\/apsis-wasm\.js$/ }, () => ({ path: 'apsis-wasm.js', namespace: 'whole-wasm' }));
-      b.onLoad({ filter: /.*/, namespace: 'whole-wasm' }, () => ({ contents: `export default "${wholeBase64}";\n`, loader: 'js' }));
-    },
-  };
-  // dist/apsis-wasm.js: one assignment of one string literal, and the split bundle's stand-in
-  // for the module, which reads it back when apsis.js runs (after apsis-wasm.js, by defer order).
+  const stringModule = (base64) => `export default "${base64}";\n`;
+  const wasmModule = stringModule(wasmBase64);
+  const gzBase64 = async (f) => gzipSync(await readFile(`${wasmDir}${f}`), { level: 9 }).toString('base64');
 
   const facadePlugin = facade ? [{
     name: 'facade',
     setup(b) { b.onResolve({ filter: /wasm\/facade\.mjs$/ }, () => ({ path: facade })); },
   }] : [];
-  const globalWasm = {
-    name: 'global-wasm',
-    setup(b) {
-      b.onResolve({ filter: /^\.\/apsis-wasm\.js$/ }, () => ({ path: 'apsis-wasm.js', namespace: 'wasm-global' }));
-      b.onLoad({ filter: /.*/, namespace: 'wasm-global' }, () => ({ contents: `export default globalThis.${WASM_MODULE};\n`, loader: 'js' }));
-    },
-  };
-  // web/groundtrack.mjs's coastlines, made from world-atlas at build time (scripts/coastlines.mjs).
-  const coast = coastModule();
-  const coastPlugin = {
-    name: 'coastlines',
-    setup(b) {
-      b.onResolve({ filter: /^\.\/coastlines-data\.js$/ }, () => ({ path: 'coastlines-data.js', namespace: 'coast' }));
-      b.onLoad({ filter: /.*/, namespace: 'coast' }, () => ({ contents: coast, loader: 'js' }));
-    },
-  };
+  // dist/index.html's apsis.js reads the module whose compilation apsis-wasm.js started from the
+  // global it leaves (web/wasm-early.mjs; apsis.js runs after it, by defer order).
+  const globalWasm = virtualModule('./apsis-wasm.js', `export default globalThis.${WASM_MODULE};\n`);
   // dist/apsis-wasm.js: the bytes, and their compilation started as soon as it runs.
-  const bytesPlugin = {
-    name: 'wasm-bytes',
-    setup(b) {
-      b.onResolve({ filter: /^\.\/apsis-wasm-bytes\.js$/ }, () => ({ path: 'apsis-wasm-bytes.js', namespace: 'wasm' }));
-      b.onLoad({ filter: /.*/, namespace: 'wasm' }, () => ({ contents: wasmModule, loader: 'js' }));
-    },
-  };
+  const bytesPlugin = virtualModule('./apsis-wasm-bytes.js', wasmModule);
+  // The second module's bytes (web/solarwasm.mjs), in its chapter file, apsis-solar.js.
+  const solarBytes = virtualModule('./apsis-solar-wasm.js', stringModule(await gzBase64('apsis_solar.wasm')));
+  // dist/apsis.html has every byte inline anyway: one module with everything (apsis_whole), not
+  // the site's two, which would repeat the catalogue's machinery (CMakeLists.txt).
+  const wholeModule = [
+    { name: 'whole-glue', setup(b) { b.onResolve({ filter: /build\/wasm\/apsis_split\.mjs$/ }, () => ({ path: `${wasmDir}apsis_whole.mjs` })); } },
+    virtualModule('./solarwasm.mjs', 'export function createSolarModule() { throw new Error("the whole module has the solar code"); }\n'),
+    virtualModule('./apsis-wasm.js', stringModule(await gzBase64('apsis_whole.wasm'))),
+  ];
+  // web/groundtrack.mjs's coastlines, made from world-atlas at build time (scripts/coastlines.mjs).
+  const coastPlugin = virtualModule('./coastlines-data.js', coastModule());
   // web/style.css's fallback math font, a subset made at build time (scripts/mathfont.mjs), inlined
   // as a data: URL (the CSP's font-src allows data: only).
-  const mathFont = await mathFontSubset();
-  const mathFontPlugin = {
-    name: 'math-font',
-    setup(b) {
-      b.onResolve({ filter: /^apsis-math\.woff2$/ }, () => ({ path: 'apsis-math.woff2', namespace: 'math-font' }));
-      b.onLoad({ filter: /.*/, namespace: 'math-font' }, () => ({ contents: mathFont, loader: 'dataurl' }));
-    },
-  };
+  const mathFontPlugin = virtualModule('apsis-math.woff2', await mathFontSubset(), 'dataurl');
   const common = { bundle: true, minify: true, write: false, target: 'chrome111', legalComments: 'none', logLevel: 'warning', absWorkingDir: root };
   // An IIFE has no import.meta; the glue needs no URL here, as instantiateWasm supplies the module.
   const page = { ...common, format: 'iife', define: { 'import.meta.url': '""' } };
   const [site, single, css, early, head] = await Promise.all([
     chunkedSite(page, [...facadePlugin, globalWasm, coastPlugin], [...facadePlugin, coastPlugin, solarBytes]),
-    build({ ...page, entryPoints: ['web/entry.mjs'], plugins: [...facadePlugin, wholeModule, coastPlugin] }),
+    build({ ...page, entryPoints: ['web/entry.mjs'], plugins: [...facadePlugin, ...wholeModule, coastPlugin] }),
     build({ ...common, entryPoints: ['web/style.css'], plugins: [mathFontPlugin] }),
     build({ ...common, entryPoints: ['web/wasm-early.mjs'], format: 'iife', plugins: [bytesPlugin] }),
     // The render-blocking head script: a class on <html> from the link before the first paint.
@@ -184,6 +147,19 @@ export async function bundleWeb({ out = `${root}dist`, facade, quiet = false } =
     console.log(`bundle-web: a server's CSP for dist/apsis.html must allow its inline blocks: ${policy}`);
   }
   return { sizes, singleFilePolicy: policy };
+}
+
+/** An esbuild plugin that gives the import `spec` (exactly that text) the module `contents`,
+ *  with esbuild's `loader` ('js', or 'dataurl' for bytes). */
+function virtualModule(spec, contents, loader = 'js') {
+  const filter = new RegExp(`^${spec.replace(/[.*+?^${}()|[\]\\/]/g, '\\$&')}$`);
+  return {
+    name: `virtual ${spec}`,
+    setup(b) {
+      b.onResolve({ filter }, () => ({ path: spec, namespace: `virtual ${spec}` }));
+      b.onLoad({ filter: /.*/, namespace: `virtual ${spec}` }, () => ({ contents, loader }));
+    },
+  };
 }
 
 /** The chapters' files of dist/index.html (web/chunkload.mjs): { name: [modules] } as web/parts.mjs
